@@ -1,0 +1,171 @@
+cmake_minimum_required(VERSION 3.25)
+project(tactus VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# TACTUS_SANITIZE: empty, "address" (ASan + UBSan) or "thread" (TSan).
+set(TACTUS_SANITIZE "" CACHE STRING "Sanitizer build: '', 'address' or 'thread'")
+if(TACTUS_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(TACTUS_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT TACTUS_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "TACTUS_SANITIZE must be '', 'address' or 'thread', got '${TACTUS_SANITIZE}'")
+endif()
+
+option(TACTUS_BUILD_APP "Build the desktop app and the renderer" ON)
+option(TACTUS_BUILD_TESTS "Build the tests" ON)
+option(TACTUS_BUILD_BENCH "Build the benchmarks" ON)
+
+# ---------------------------------------------------------------- dependencies (Debian 12 packages)
+find_package(PkgConfig REQUIRED)
+# Double precision Bullet: millimetre foam penetrations and 1 kHz steps over long runs keep more
+# significant digits; see README "Physics".
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(Threads REQUIRED)
+
+# OpenCV through its three small -dev packages (core, imgproc, imgcodecs) instead of the
+# libopencv-dev meta package, which pulls in every contrib module.
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+foreach(mod core imgproc imgcodecs)
+  find_library(OPENCV_${mod}_LIBRARY opencv_${mod} REQUIRED)
+endforeach()
+add_library(tactus_opencv INTERFACE)
+target_include_directories(tactus_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
+target_link_libraries(tactus_opencv INTERFACE ${OPENCV_core_LIBRARY} ${OPENCV_imgproc_LIBRARY}
+                                              ${OPENCV_imgcodecs_LIBRARY})
+
+if(TACTUS_BUILD_APP)
+  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  # libimgui.a holds the GLFW and OpenGL3 backends; their headers sit in imgui/backends.
+  set_property(TARGET PkgConfig::IMGUI APPEND PROPERTY INTERFACE_INCLUDE_DIRECTORIES ${IMGUI_INCLUDEDIR}/backends)
+  pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+  pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
+endif()
+
+# ---------------------------------------------------------------- common settings
+add_library(tactus_warnings INTERFACE)
+target_compile_options(tactus_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+set(TACTUS_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
+
+# Sources are collected per layer, so adding a file never means editing this list.
+function(tactus_glob out)
+  file(GLOB_RECURSE files CONFIGURE_DEPENDS ${ARGN})
+  set(${out} ${files} PARENT_SCOPE)
+endfunction()
+
+# ---------------------------------------------------------------- algorithms/ (pure computation)
+tactus_glob(ALGORITHMS_SOURCES algorithms/*.cpp)
+add_library(tactus_algorithms STATIC ${ALGORITHMS_SOURCES})
+target_include_directories(tactus_algorithms PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(tactus_algorithms PUBLIC Eigen3::Eigen tactus_opencv PRIVATE tactus_warnings)
+
+# ---------------------------------------------------------------- engine/ (Bullet world, sensors, tasks, io)
+tactus_glob(ENGINE_SOURCES engine/*.cpp)
+list(FILTER ENGINE_SOURCES EXCLUDE REGEX "/engine/render/")
+add_library(tactus_engine STATIC ${ENGINE_SOURCES})
+target_link_libraries(tactus_engine
+  PUBLIC tactus_algorithms PkgConfig::BULLET nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE PkgConfig::TOMLPP tactus_warnings)
+target_compile_definitions(tactus_engine PUBLIC TACTUS_DEFAULT_ASSETS_DIR="${TACTUS_ASSETS_DIR}")
+
+# ---------------------------------------------------------------- engine/render (the only OpenGL code)
+if(TACTUS_BUILD_APP)
+  tactus_glob(RENDER_SOURCES engine/render/*.cpp)
+  add_library(tactus_render STATIC ${RENDER_SOURCES})
+  target_link_libraries(tactus_render PUBLIC tactus_engine PkgConfig::OPENGL PkgConfig::EGL
+                                      PRIVATE tactus_warnings)
+endif()
+
+# ---------------------------------------------------------------- headless/ (tactus-headless CLI)
+tactus_glob(HEADLESS_SOURCES headless/*.cpp)
+list(FILTER HEADLESS_SOURCES EXCLUDE REGEX "/headless/main\\.cpp$")
+add_library(tactus_cli STATIC ${HEADLESS_SOURCES})
+target_link_libraries(tactus_cli PUBLIC tactus_engine PRIVATE tactus_warnings)
+if(TACTUS_BUILD_APP)
+  target_link_libraries(tactus_cli PUBLIC tactus_render)
+  target_compile_definitions(tactus_cli PUBLIC TACTUS_HAVE_RENDER=1)
+endif()
+add_executable(tactus-headless headless/main.cpp)
+target_link_libraries(tactus-headless PRIVATE tactus_cli tactus_warnings)
+
+# ---------------------------------------------------------------- app/ (desktop studio)
+if(TACTUS_BUILD_APP)
+  tactus_glob(APP_SOURCES app/*.cpp)
+  list(FILTER APP_SOURCES EXCLUDE REGEX "/app/main\\.cpp$")
+  if(APP_SOURCES)
+    add_library(tactus_app STATIC ${APP_SOURCES})
+    target_link_libraries(tactus_app PUBLIC tactus_render tactus_cli PkgConfig::IMGUI PkgConfig::GLFW
+                                     PRIVATE tactus_warnings)
+  else()
+    add_library(tactus_app INTERFACE)
+    target_link_libraries(tactus_app INTERFACE tactus_render tactus_cli PkgConfig::IMGUI PkgConfig::GLFW)
+  endif()
+  add_executable(tactus app/main.cpp)
+  target_link_libraries(tactus PRIVATE tactus_app tactus_warnings)
+endif()
+
+# ---------------------------------------------------------------- tests
+if(TACTUS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # One test program per tree under tests/, mirroring the source layers.
+  function(tactus_test_suite name dir)
+    tactus_glob(srcs ${dir}/*.cpp)
+    if(NOT srcs)
+      return()
+    endif()
+    add_executable(${name} ${srcs})
+    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock tactus_warnings)
+    target_compile_definitions(${name} PRIVATE
+      TACTUS_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
+      TACTUS_HEADLESS_BIN="$<TARGET_FILE:tactus-headless>")
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS ${name})
+  endfunction()
+  tactus_test_suite(tactus_tests_algorithms tests/algorithms tactus_algorithms)
+  tactus_test_suite(tactus_tests_engine tests/engine tactus_engine)
+  tactus_test_suite(tactus_tests_cli tests/headless tactus_cli)
+  if(TARGET tactus_tests_cli)
+    add_dependencies(tactus_tests_cli tactus-headless)
+  endif()
+  if(TACTUS_BUILD_APP)
+    tactus_test_suite(tactus_tests_render tests/render tactus_render)
+    tactus_test_suite(tactus_tests_app tests/app tactus_app)
+    if(TARGET tactus_tests_app)
+      add_dependencies(tactus_tests_app tactus)
+      target_compile_definitions(tactus_tests_app PRIVATE TACTUS_APP_BIN="$<TARGET_FILE:tactus>")
+    endif()
+  endif()
+endif()
+
+# ---------------------------------------------------------------- benchmarks
+if(TACTUS_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  tactus_glob(BENCH_SOURCES bench/*.cpp)
+  if(BENCH_SOURCES)
+    add_executable(tactus-bench ${BENCH_SOURCES})
+    target_link_libraries(tactus-bench PRIVATE tactus_cli benchmark::benchmark benchmark::benchmark_main
+                                       tactus_warnings)
+  endif()
+endif()

@@ -1,0 +1,98 @@
+#pragma once
+// A scene as written in assets/scenes/NAME.toml: physics settings, the table with an optional
+// elevated block and ramp, the gripper and the objects. See docs/scenes.md for the file format.
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/scene/object_model.hpp"
+
+namespace tactus::scene {
+
+struct PhysicsSpec {
+  double rate_hz = 1000.0;
+  double gravity_mps2 = 9.81;
+  int solver_iterations = 20;
+};
+
+struct TableSpec {
+  double height_m = 0.75;                          // top surface above the floor
+  Eigen::Vector2d size_m{1.2, 0.8};                // x, y
+  double thickness_m = 0.04;
+  Eigen::Vector2d center_m{0.0, 0.0};
+  double friction = 0.5;
+};
+
+struct ElevationSpec {  // a block on the table: the "table 5 cm higher" of the thesis
+  double height_m = 0.05;
+  Eigen::Vector2d size_m{0.6, 0.5};
+  Eigen::Vector2d center_m{0.0, 0.0};
+};
+
+struct RampSpec {  // a wedge on the table rising from height 0 at `start_m` along `yaw_deg`
+  double angle_deg = 10.0;
+  double length_m = 0.3;
+  double width_m = 0.3;
+  Eigen::Vector2d start_m{0.0, 0.0};
+  double yaw_deg = 0.0;  // direction of the rise: 0 = +x, 90 = +y
+  [[nodiscard]] double top_height_m() const;
+};
+
+struct ImpedanceSpec {
+  double stiffness_n_per_m = 1000.0;
+  double damping_ns_per_m = 80.0;
+  double rot_stiffness_nm_per_rad = 60.0;
+  double rot_damping_nms_per_rad = 2.0;
+};
+
+struct GripperSpec {
+  Eigen::Vector3d position_m{0.0, 0.0, 1.0};  // hand frame origin (grasp centre) in the world
+  Eigen::Vector3d rpy_deg{0.0, 0.0, 0.0};     // rotation applied to the downward-pointing hand
+  double grip_force_n = 15.0;
+  double opening_m = 0.08;                    // initial distance between the pad surfaces
+  bool closed = false;                        // start with the jaws closing
+  ImpedanceSpec impedance;
+  [[nodiscard]] Eigen::Isometry3d hand_pose() const;
+};
+
+struct InHandPose {  // pose of the object's reference frame in the hand plane
+  double x_cm = 0.0;
+  double y_cm = 0.0;
+  double angle_deg = 0.0;
+};
+
+struct ObjectPlacement {
+  ObjectModel model;
+  std::optional<InHandPose> in_hand;          // held between the pads (jaws close on it)
+  Eigen::Vector3d position_m{0.0, 0.0, 0.0};  // otherwise a free pose in the world
+  Eigen::Vector3d rpy_deg{0.0, 0.0, 0.0};
+  double jitter_m = 0.0;                      // seeded random offset of the position, per axis
+  double jitter_deg = 0.0;                    // seeded random offset of the angle(s)
+};
+
+struct SceneSpec {
+  std::string name;
+  std::string description;
+  std::string file;
+  PhysicsSpec physics;
+  double sensor_rate_hz = 50.0;
+  TableSpec table;
+  std::optional<ElevationSpec> elevation;
+  std::optional<RampSpec> ramp;
+  GripperSpec gripper;
+  std::vector<ObjectPlacement> objects;
+};
+
+SceneSpec parse_scene(const std::string& text, const std::string& file);
+SceneSpec load_scene_file(const std::filesystem::path& path);
+// NAME from assets/scenes, or a path to a .toml file.
+SceneSpec load_scene(const std::string& name_or_path);
+std::vector<std::string> scene_names();
+
+// The hand frame of the downward-pointing gripper: hand x = world +y, hand y (towards the
+// fingertips) = world -z, hand z (closing axis, from pad 0 to pad 1) = world -x.
+Eigen::Matrix3d downward_hand_rotation();
+
+}  // namespace tactus::scene

@@ -1,0 +1,49 @@
+#include "engine/tasks/grasp.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+namespace tactus::tasks {
+
+scene::SceneSpec grasp_scene(const scene::ObjectModel& object, double grip_force_n) {
+  scene::SceneSpec spec = scene::load_scene("grasp");
+  spec.objects.clear();
+  scene::ObjectPlacement placement;
+  placement.model = object;
+  placement.in_hand = scene::InHandPose{};
+  spec.objects.push_back(placement);
+  spec.gripper.grip_force_n = grip_force_n;
+  return spec;
+}
+
+int contact_points_between(world::World& world, const world::SimBody& a, const world::SimBody& b) {
+  btDispatcher* dispatcher = world.dynamics().getDispatcher();
+  int count = 0;
+  for (int i = 0; i < dispatcher->getNumManifolds(); ++i) {
+    const btPersistentManifold* m = dispatcher->getManifoldByIndexInternal(i);
+    const bool match = (m->getBody0() == a.body.get() && m->getBody1() == b.body.get()) ||
+                       (m->getBody0() == b.body.get() && m->getBody1() == a.body.get());
+    if (!match) continue;
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      if (m->getContactPoint(k).getDistance() <= 0.0) ++count;
+    }
+  }
+  return count;
+}
+
+std::unique_ptr<world::World> perform_grasp(const GraspRequest& request, std::uint64_t seed,
+                                            GraspOutcome& outcome) {
+  scene::SceneSpec spec = grasp_scene(request.object, request.grip_force_n);
+  spec.objects.front().in_hand = request.pose;
+  world::WorldOptions options;
+  options.preload_settle_s = request.settle_s;
+  auto world = std::make_unique<world::World>(spec, seed, options);
+  world::SimBody& obj = *world->held_object();
+  outcome.true_pose = world->in_hand_pose(obj);
+  outcome.opening_m = world->gripper().opening_m();
+  outcome.grip_force_n = world->gripper().grip_force_n();
+  outcome.contact_count = contact_points_between(*world, obj, world->gripper().jaw(0)) +
+                          contact_points_between(*world, obj, world->gripper().jaw(1));
+  return world;
+}
+
+}  // namespace tactus::tasks

@@ -1,0 +1,36 @@
+#pragma once
+// One grasp: the object is put between the open jaws at a chosen in-hand pose, the jaws close with
+// the set force, and the object settles under gravity; the result is its true pose afterwards.
+#include <cstdint>
+#include <string>
+
+#include "engine/scene/scene_spec.hpp"
+#include "engine/world/world.hpp"
+
+namespace tactus::tasks {
+
+struct GraspRequest {
+  scene::ObjectModel object;
+  scene::InHandPose pose;        // where the object's frame is put before closing
+  double grip_force_n = 15.0;
+  double settle_s = 0.5;         // after closing, under gravity
+};
+
+struct GraspOutcome {
+  scene::InHandPose true_pose;   // after settling
+  double opening_m = 0.0;
+  double grip_force_n = 0.0;
+  int contact_count = 0;         // contact points between the object and the pads
+};
+
+// The scene of grasp experiments ("grasp" in assets/scenes) with `object` as its only object.
+scene::SceneSpec grasp_scene(const scene::ObjectModel& object, double grip_force_n);
+
+// Builds a world for the grasp (returned so callers can read sensors) and performs it.
+std::unique_ptr<world::World> perform_grasp(const GraspRequest& request, std::uint64_t seed,
+                                            GraspOutcome& outcome);
+
+// Contact points (penetrating or touching) between two bodies in the current step.
+int contact_points_between(world::World& world, const world::SimBody& a, const world::SimBody& b);
+
+}  // namespace tactus::tasks

@@ -1,0 +1,97 @@
+#include "engine/world/sim_body.hpp"
+
+#include <stdexcept>
+
+#include "engine/world/bullet_util.hpp"
+
+namespace tactus::world {
+
+using scene::ObjectPart;
+using scene::PartShape;
+
+Eigen::Isometry3d SimBody::com_pose() const { return to_eigen(body->getWorldTransform()); }
+
+Eigen::Vector3d SimBody::linear_velocity() const { return to_eigen(body->getLinearVelocity()); }
+Eigen::Vector3d SimBody::angular_velocity() const { return to_eigen(body->getAngularVelocity()); }
+double SimBody::mass_kg() const { return body->getInvMass() > 0 ? 1.0 / body->getInvMass() : 0.0; }
+
+namespace {
+
+std::unique_ptr<btCollisionShape> make_child(const ObjectPart& p) {
+  std::unique_ptr<btCollisionShape> s;
+  switch (p.shape) {
+    case PartShape::kBox:
+      s = std::make_unique<btBoxShape>(to_bt(p.half_extents_m));
+      break;
+    case PartShape::kCylinder:
+      s = std::make_unique<btCylinderShapeX>(btVector3(0.5 * p.length_m, p.radius_m, p.radius_m));
+      break;
+    case PartShape::kSphere:
+      s = std::make_unique<btSphereShape>(p.radius_m);
+      break;
+    case PartShape::kCapsule:
+      s = std::make_unique<btCapsuleShapeX>(p.radius_m, p.length_m);
+      break;
+    case PartShape::kHull: {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const auto& q : p.hull_points_m) hull->addPoint(to_bt(q), false);
+      hull->recalcLocalAabb();
+      hull->optimizeConvexHull();
+      s = std::move(hull);
+      break;
+    }
+  }
+  // Box and cylinder margins lie inside the shape; hull margins add outside (0.5 mm at most).
+  if (p.shape != PartShape::kSphere && p.shape != PartShape::kCapsule) s->setMargin(kCollisionMargin);
+  return s;
+}
+
+}  // namespace
+
+std::unique_ptr<SimBody> make_body(std::string name, BodyKind kind, std::vector<ObjectPart> parts,
+                                   const Eigen::Isometry3d& frame_pose, double friction) {
+  if (parts.empty()) throw std::invalid_argument("body '" + name + "' has no parts");
+  auto b = std::make_unique<SimBody>();
+  b->name = std::move(name);
+  b->kind = kind;
+  b->parts = std::move(parts);
+
+  double total_mass = 0;
+  for (const auto& p : b->parts) total_mass += p.mass_kg;
+  const bool dynamic = kind != BodyKind::kStatic && total_mass > 0;
+
+  // Children in the body frame first; for a dynamic body, move the compound's origin to the
+  // centre of mass with principal axes, as Bullet's inertia model requires.
+  btCompoundShape frame_compound(false);
+  for (const auto& p : b->parts) {
+    b->child_shapes.push_back(make_child(p));
+    frame_compound.addChildShape(to_bt(p.pose), b->child_shapes.back().get());
+  }
+  btTransform principal;
+  principal.setIdentity();
+  btVector3 inertia(0, 0, 0);
+  if (dynamic) {
+    std::vector<btScalar> masses;
+    for (const auto& p : b->parts) masses.push_back(p.mass_kg);
+    frame_compound.calculatePrincipalAxisTransform(masses.data(), principal, inertia);
+  }
+  b->shape = std::make_unique<btCompoundShape>(false);
+  for (std::size_t i = 0; i < b->parts.size(); ++i) {
+    b->shape->addChildShape(principal.inverse() * to_bt(b->parts[i].pose), b->child_shapes[i].get());
+  }
+  b->shape->setMargin(kCollisionMargin);
+  b->frame_in_com = to_eigen(principal.inverse());
+
+  const Eigen::Isometry3d com = frame_pose * to_eigen(principal);
+  b->motion_state = std::make_unique<btDefaultMotionState>(to_bt(com));
+  btRigidBody::btRigidBodyConstructionInfo info(dynamic ? total_mass : 0.0, b->motion_state.get(),
+                                                b->shape.get(), inertia);
+  info.m_friction = friction;
+  info.m_restitution = 0.0;
+  b->body = std::make_unique<btRigidBody>(info);
+  b->body->setWorldTransform(to_bt(com));
+  if (dynamic) b->body->setActivationState(DISABLE_DEACTIVATION);
+  return b;
+}
+
+}  // namespace tactus::world
