@@ -1,3 +1,6 @@
+#include "engine/io/csv.hpp"
+#include "engine/io/frame_json.hpp"
+#include "engine/io/heatmap_png.hpp"
 #include "engine/tasks/grasp.hpp"
 #include "headless/commands.hpp"
 #include "headless/json_util.hpp"
@@ -17,6 +20,7 @@ Command grasp_command() {
        {"--angle", "DEG", "handle angle from the hand x axis, -360 .. 360"},
        {"--force", "N", "grip force, 0.5 .. 200 (default 15)"},
        {"--settle", "S", "settling time under gravity after closing, 0 .. 10 (default 0.5)"},
+       {"--png", "FILE", "write both pads' heat maps side by side as a PNG"},
        {"--seed", "N", "seed of every random choice (default 0)"},
        {"--json", "", "print one JSON object"}}};
   return {spec, [](const Args& args) {
@@ -27,8 +31,9 @@ Command grasp_command() {
             req.pose.angle_deg = args.number("--angle", -360.0, 360.0);
             req.grip_force_n = args.number_or("--force", 15.0, 0.5, 200.0);
             req.settle_s = args.number_or("--settle", 0.5, 0.0, 10.0);
-            tasks::GraspOutcome outcome;
-            auto world = tasks::perform_grasp(req, args.seed(), outcome);
+            const std::string png = args.text_or("--png", "");
+            auto session = tasks::perform_grasp(req, args.seed());
+            const tasks::GraspOutcome& outcome = session.outcome;
             Json out;
             out["object"] = req.object.name;
             out["requested_pose"] = in_hand_json(req.pose);
@@ -36,6 +41,15 @@ Command grasp_command() {
             out["opening_m"] = outcome.opening_m;
             out["grip_force_n"] = outcome.grip_force_n;
             out["contact_count"] = outcome.contact_count;
+            out["frame"] = io::frame_to_json(session.frame);
+            if (!png.empty()) {
+              io::HeatmapStyle style;
+              style.title = req.object.name + " at x " + io::format_number(outcome.true_pose.x_cm).substr(0, 5) +
+                            " cm, y " + io::format_number(outcome.true_pose.y_cm).substr(0, 5) + " cm, " +
+                            io::format_number(outcome.true_pose.angle_deg).substr(0, 5) + " deg";
+              io::write_heatmap_png(png, session.frame.pressure, style);
+              out["png"] = png;
+            }
             print_result(out, args.has("--json"));
             return 0;
           }};

@@ -68,7 +68,8 @@ RampSpec read_ramp(const TomlTable& t) {
 }
 
 void read_gripper(const TomlTable& t, GripperSpec& g) {
-  t.allow_only({"position_m", "rpy_deg", "grip_force_n", "opening_m", "closed", "impedance"});
+  t.allow_only({"position_m", "rpy_deg", "grip_force_n", "opening_m", "closed", "impedance", "pad_shift_mm"});
+  g.pad_shift_m = 0.001 * t.vec2_or("pad_shift_mm", 1000.0 * g.pad_shift_m, -50.0, 50.0);
   g.position_m = t.vec3_or("position_m", g.position_m, -kWorld, kWorld);
   g.rpy_deg = t.vec3_or("rpy_deg", g.rpy_deg, -360.0, 360.0);
   g.grip_force_n = t.number_or("grip_force_n", g.grip_force_n, 0.5, 200.0);
@@ -83,6 +84,50 @@ void read_gripper(const TomlTable& t, GripperSpec& g) {
     i.rot_stiffness_nm_per_rad = imp->number_or("rot_stiffness_nm_per_rad", i.rot_stiffness_nm_per_rad, 0.01, 1e4);
     i.rot_damping_nms_per_rad = imp->number_or("rot_damping_nms_per_rad", i.rot_damping_nms_per_rad, 0.0, 1e3);
   }
+}
+
+void read_pad_grid(const TomlTable& t, sensors::PadGrid& g) {
+  t.allow_only({"rows", "cols", "pitch_mm", "offset_mm"});
+  g.rows = static_cast<int>(t.integer_or("rows", g.rows, 1, 256));
+  g.cols = static_cast<int>(t.integer_or("cols", g.cols, 1, 256));
+  const Eigen::Vector2d pitch = t.vec2_or("pitch_mm", {1000.0 * g.pitch_x_m, 1000.0 * g.pitch_y_m}, 0.5, 100.0);
+  g.pitch_x_m = 0.001 * pitch.x();
+  g.pitch_y_m = 0.001 * pitch.y();
+  g.offset_m = 0.001 * t.vec2_or("offset_mm", 1000.0 * g.offset_m, -100.0, 100.0);
+}
+
+void read_tactile(const TomlTable& t, sensors::TactileSensorParams& p) {
+  t.allow_only({"rows", "cols", "pitch_mm", "samples_per_cell", "spread_mm", "border_cells", "column_scan",
+                "noise_counts", "crosstalk", "threshold_kpa", "saturation_kpa", "vcc_v", "pulldown_ohm", "adc_bits",
+                "law_a", "law_b", "law_c_kpa", "accel_range_g", "accel_noise_g", "pad0", "pad1"});
+  sensors::PadGrid common = p.pads[0];
+  common.rows = static_cast<int>(t.integer_or("rows", common.rows, 1, 256));
+  common.cols = static_cast<int>(t.integer_or("cols", common.cols, 1, 256));
+  const Eigen::Vector2d pitch = t.vec2_or("pitch_mm", {1000.0 * common.pitch_x_m, 1000.0 * common.pitch_y_m}, 0.5, 100.0);
+  common.pitch_x_m = 0.001 * pitch.x();
+  common.pitch_y_m = 0.001 * pitch.y();
+  p.pads = {common, common};
+  if (auto pad = t.table("pad0")) read_pad_grid(*pad, p.pads[0]);
+  if (auto pad = t.table("pad1")) read_pad_grid(*pad, p.pads[1]);
+  p.samples_per_cell = static_cast<int>(t.integer_or("samples_per_cell", p.samples_per_cell, 1, 16));
+  p.spread_m = 0.001 * t.number_or("spread_mm", 1000.0 * p.spread_m, 0.0, 50.0);
+  p.border_cells = static_cast<int>(t.integer_or("border_cells", p.border_cells, 0, 4));
+  p.column_scan = t.boolean_or("column_scan", p.column_scan);
+  auto& e = p.electronics;
+  e.noise_counts = t.number_or("noise_counts", e.noise_counts, 0.0, 100.0);
+  e.crosstalk = t.number_or("crosstalk", e.crosstalk, 0.0, 1.0);
+  e.threshold_kpa = t.number_or("threshold_kpa", e.threshold_kpa, 0.0, 1000.0);
+  e.saturation_kpa = t.number_or("saturation_kpa", e.saturation_kpa, 0.1, 1e5);
+  if (e.threshold_kpa >= e.saturation_kpa) t.fail("threshold_kpa", "must be below saturation_kpa");
+  e.vcc_v = t.number_or("vcc_v", e.vcc_v, 0.1, 50.0);
+  e.pulldown_ohm = t.number_or("pulldown_ohm", e.pulldown_ohm, 1.0, 1e8);
+  e.adc_bits = static_cast<int>(t.integer_or("adc_bits", e.adc_bits, 4, 24));
+  e.a = t.number_or("law_a", e.a, 1e-9, 1e12);
+  e.b = t.number_or("law_b", e.b, 1e-3, 10.0);
+  e.c_kpa = t.number_or("law_c_kpa", e.c_kpa, -1000.0, 1000.0);
+  p.accel_range_g = t.number_or("accel_range_g", p.accel_range_g, 2.0, 8.0);
+  if (p.accel_range_g != 2.0 && p.accel_range_g != 4.0 && p.accel_range_g != 8.0) t.fail("accel_range_g", "must be 2, 4 or 8");
+  p.accel_noise_g = t.number_or("accel_noise_g", p.accel_noise_g, 0.0, 1.0);
 }
 
 ObjectPlacement read_object(const TomlTable& t) {
@@ -117,7 +162,7 @@ ObjectPlacement read_object(const TomlTable& t) {
 SceneSpec parse_scene(const std::string& text, const std::string& file) {
   TomlDocument doc(text, file);
   const TomlTable root = doc.root();
-  root.allow_only({"name", "description", "physics", "sensor", "table", "elevation", "ramp",
+  root.allow_only({"name", "description", "physics", "sensor", "tactile", "table", "elevation", "ramp",
                    "gripper", "object"});
   SceneSpec s;
   s.file = file;
@@ -132,6 +177,8 @@ SceneSpec parse_scene(const std::string& text, const std::string& file) {
     root.fail_here("sensor.rate_hz (" + std::to_string(s.sensor_rate_hz) +
                    ") must not exceed physics.rate_hz (" + std::to_string(s.physics.rate_hz) + ")");
   }
+  if (auto t = root.table("tactile")) read_tactile(*t, s.tactile);
+  s.tactile.rate_hz = s.sensor_rate_hz;
   if (auto t = root.table("table")) read_table(*t, s.table);
   if (auto t = root.table("elevation")) s.elevation = read_elevation(*t);
   if (auto t = root.table("ramp")) s.ramp = read_ramp(*t);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/scene/object_model.hpp"
+#include "engine/sensors/tactile_params.hpp"
 
 namespace tactus::scene {
 
@@ -53,6 +54,7 @@ struct GripperSpec {
   double grip_force_n = 15.0;
   double opening_m = 0.08;                    // initial distance between the pad surfaces
   bool closed = false;                        // start with the jaws closing
+  Eigen::Vector2d pad_shift_m{0.010, 0.0};    // pad 1 centre minus pad 0 centre in the hand plane
   ImpedanceSpec impedance;
   [[nodiscard]] Eigen::Isometry3d hand_pose() const;
 };
@@ -78,6 +80,7 @@ struct SceneSpec {
   std::string file;
   PhysicsSpec physics;
   double sensor_rate_hz = 50.0;
+  sensors::TactileSensorParams tactile;       // [tactile]; its rate_hz mirrors sensor_rate_hz
   TableSpec table;
   std::optional<ElevationSpec> elevation;
   std::optional<RampSpec> ramp;

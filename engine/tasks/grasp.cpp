@@ -30,20 +30,32 @@ int contact_points_between(world::World& world, const world::SimBody& a, const w
   return count;
 }
 
-std::unique_ptr<world::World> perform_grasp(const GraspRequest& request, std::uint64_t seed,
-                                            GraspOutcome& outcome) {
+GraspSession perform_grasp(const GraspRequest& request, std::uint64_t seed) {
+  return perform_grasp(request, seed, scene::load_scene("grasp").tactile);
+}
+
+GraspSession perform_grasp(const GraspRequest& request, std::uint64_t seed, const sensors::TactileSensorParams& tactile) {
   scene::SceneSpec spec = grasp_scene(request.object, request.grip_force_n);
   spec.objects.front().in_hand = request.pose;
+  spec.tactile = tactile;
   world::WorldOptions options;
   options.preload_settle_s = request.settle_s;
-  auto world = std::make_unique<world::World>(spec, seed, options);
-  world::SimBody& obj = *world->held_object();
-  outcome.true_pose = world->in_hand_pose(obj);
-  outcome.opening_m = world->gripper().opening_m();
-  outcome.grip_force_n = world->gripper().grip_force_n();
-  outcome.contact_count = contact_points_between(*world, obj, world->gripper().jaw(0)) +
-                          contact_points_between(*world, obj, world->gripper().jaw(1));
-  return world;
+  GraspSession session;
+  session.world = std::make_unique<world::World>(spec, seed, options);
+  world::World& world = *session.world;
+  session.sensor = std::make_unique<sensors::TactileSensor>(world, spec.tactile);
+  // One full frame period, so the frame is a real column scan of the settled grasp.
+  const long long frames = session.sensor->frame_count();
+  while (session.sensor->frame_count() == frames) world.step();
+  session.frame = session.sensor->latest();
+  world::SimBody& obj = *world.held_object();
+  GraspOutcome& outcome = session.outcome;
+  outcome.true_pose = world.in_hand_pose(obj);
+  outcome.opening_m = world.gripper().opening_m();
+  outcome.grip_force_n = world.gripper().grip_force_n();
+  outcome.contact_count = contact_points_between(world, obj, world.gripper().jaw(0)) +
+                          contact_points_between(world, obj, world.gripper().jaw(1));
+  return session;
 }
 
 }  // namespace tactus::tasks

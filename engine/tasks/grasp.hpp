@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/scene/scene_spec.hpp"
+#include "engine/sensors/tactile_sensor.hpp"
 #include "engine/world/world.hpp"
 
 namespace tactus::tasks {
@@ -26,9 +27,18 @@ struct GraspOutcome {
 // The scene of grasp experiments ("grasp" in assets/scenes) with `object` as its only object.
 scene::SceneSpec grasp_scene(const scene::ObjectModel& object, double grip_force_n);
 
-// Builds a world for the grasp (returned so callers can read sensors) and performs it.
-std::unique_ptr<world::World> perform_grasp(const GraspRequest& request, std::uint64_t seed,
-                                            GraspOutcome& outcome);
+// A performed grasp: its world (left in the settled state), the sensor attached to it, the
+// outcome and the first full tactile frame read after settling.
+struct GraspSession {
+  std::unique_ptr<world::World> world;
+  std::unique_ptr<sensors::TactileSensor> sensor;
+  GraspOutcome outcome;
+  sensors::TactileFrame frame;
+};
+
+// Performs the grasp in the "grasp" scene; `tactile` configures the sensor (default: that scene's).
+GraspSession perform_grasp(const GraspRequest& request, std::uint64_t seed);
+GraspSession perform_grasp(const GraspRequest& request, std::uint64_t seed, const sensors::TactileSensorParams& tactile);
 
 // Contact points (penetrating or touching) between two bodies in the current step.
 int contact_points_between(world::World& world, const world::SimBody& a, const world::SimBody& b);

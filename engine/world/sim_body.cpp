@@ -90,6 +90,7 @@ std::unique_ptr<SimBody> make_body(std::string name, BodyKind kind, std::vector<
   info.m_restitution = 0.0;
   b->body = std::make_unique<btRigidBody>(info);
   b->body->setWorldTransform(to_bt(com));
+  b->body->setUserPointer(b.get());  // contact manifolds lead back to the SimBody
   if (dynamic) b->body->setActivationState(DISABLE_DEACTIVATION);
   return b;
 }

@@ -55,8 +55,11 @@ World::World(const scene::SceneSpec& spec, std::uint64_t seed, const WorldOption
   // Two friction directions per contact point: with Bullet's default single direction, a grip
   // with few contact points (a ball, a round handle) creeps through the pads at mm/s.
   dynamics_->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  // Static scenery never moves: do not recompute its bounding boxes every step.
+  dynamics_->setForceUpdateAllAabbs(false);
 
   build_static_scenery();
+  options_.gripper.pad_shift_m = spec_.gripper.pad_shift_m;
   gripper_ = std::make_unique<Gripper>(*dynamics_, bodies_, options_.gripper, spec_.gripper);
 
   const scene::ObjectPlacement* held_placement = nullptr;

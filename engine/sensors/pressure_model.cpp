@@ -1,0 +1,198 @@
+#include "engine/sensors/pressure_model.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/world/bullet_util.hpp"
+
+namespace tactus::sensors {
+
+namespace {
+
+std::vector<double> gaussian_kernel(double sigma_samples) {
+  if (sigma_samples <= 1e-9) return {1.0};
+  const int radius = static_cast<int>(std::ceil(3.0 * sigma_samples));
+  std::vector<double> k(static_cast<std::size_t>(2 * radius + 1));
+  double sum = 0;
+  for (int i = -radius; i <= radius; ++i) {
+    k[static_cast<std::size_t>(i + radius)] = std::exp(-0.5 * (i * i) / (sigma_samples * sigma_samples));
+    sum += k[static_cast<std::size_t>(i + radius)];
+  }
+  for (auto& v : k) v /= sum;
+  return k;
+}
+
+// A contact point closer than this counts as touching for the purposes of the ray casts.
+constexpr double kTouchDistance = 0.0005;
+
+}  // namespace
+
+PressureModel::PressureModel(const world::World& world, const TactileSensorParams& params) : params_(params) {
+  const auto& gp = world.gripper().params();
+  foam_m_ = gp.foam_thickness_m;
+  pad_half_size_m_ = Eigen::Vector2d(0.5 * gp.pad_size_x_m, 0.5 * gp.pad_size_y_m);
+  layout_ = make_layout(params_, gp.pad_shift_m);
+  for (int p = 0; p < 2; ++p) {
+    const PadGrid& g = params_.pads[p];
+    PadState& st = pads_[p];
+    st.rows = g.rows;
+    st.cols = g.cols;
+    st.border = params_.border_cells;
+    st.s = params_.samples_per_cell;
+    st.nx = (g.cols + 2 * st.border) * st.s;
+    st.ny = (g.rows + 2 * st.border) * st.s;
+    st.dx = g.pitch_x_m / st.s;
+    st.dy = g.pitch_y_m / st.s;
+    st.x0 = g.offset_m.x() - 0.5 * st.nx * st.dx + 0.5 * st.dx;
+    st.y0 = g.offset_m.y() - 0.5 * st.ny * st.dy + 0.5 * st.dy;
+    st.cell_area = g.pitch_x_m * g.pitch_y_m;
+    st.penetration = Eigen::MatrixXd::Zero(st.ny, st.nx);
+    st.spread = Eigen::MatrixXd::Zero(st.ny, st.nx);
+    st.scratch = Eigen::MatrixXd::Zero(st.ny, st.nx);
+    st.kernel_x = gaussian_kernel(params_.spread_m / st.dx);
+    st.kernel_y = gaussian_kernel(params_.spread_m / st.dy);
+  }
+  for (const auto& b : world.bodies()) ray_parts_.emplace(b.get(), make_ray_parts(b->parts));
+  touching_.reserve(16);
+  contact_points_.reserve(64);
+}
+
+void PressureModel::penetration_from_body(int pad, const world::SimBody& body, const Eigen::Isometry3d& pad_pose) {
+  PadState& st = pads_[pad];
+  const double h = foam_m_;
+  // Pad frame: the foam of pad 0 fills z in [-h, 0] and is pressed along +z; pad 1 mirrors it.
+  const double inward = pad == 0 ? 1.0 : -1.0;
+  const Eigen::Vector3d n(0, 0, inward);
+  const double z_backing = -inward * h;
+  const Eigen::Isometry3d body_in_pad = pad_pose.inverse() * body.frame_pose();
+  for (const RayPart& part : ray_parts_.at(&body)) {
+    const Eigen::Isometry3d part_in_pad = body_in_pad * part.pose_in_body;
+    const Eigen::Vector3d c = part_in_pad.translation();
+    const double r = part.bounding_radius;
+    // The part must reach into the foam layer (between backing and surface).
+    if (inward * c.z() - r > 0.0 || inward * c.z() + r < -h) continue;
+    const int i0 = std::max(0, static_cast<int>(std::floor((c.x() - r - st.x0) / st.dx)));
+    const int i1 = std::min(st.nx - 1, static_cast<int>(std::ceil((c.x() + r - st.x0) / st.dx)));
+    const int j0 = std::max(0, static_cast<int>(std::floor((c.y() - r - st.y0) / st.dy)));
+    const int j1 = std::min(st.ny - 1, static_cast<int>(std::ceil((c.y() + r - st.y0) / st.dy)));
+    if (i0 > i1 || j0 > j1) continue;
+    const Eigen::Isometry3d pad_in_part = part_in_pad.inverse();
+    const Eigen::Vector3d d = pad_in_part.linear() * n;
+    const Eigen::Vector3d du = pad_in_part.linear().col(0) * st.dx;
+    const Eigen::Vector3d dv = pad_in_part.linear().col(1) * st.dy;
+    const Eigen::Vector3d origin = pad_in_part * Eigen::Vector3d(st.x0 + i0 * st.dx, st.y0 + j0 * st.dy, z_backing);
+    for (int j = j0; j <= j1; ++j) {
+      Eigen::Vector3d o = origin + (j - j0) * dv;
+      for (int i = i0; i <= i1; ++i, o += du) {
+        double t_in = 0, t_out = 0;
+        if (!intersect_line(part, o, d, t_in, t_out)) continue;
+        if (t_out <= 0.0 || t_in >= h) continue;
+        const double depth = h - std::max(t_in, 0.0);
+        double& cell = st.penetration(j, i);
+        cell = std::max(cell, depth);
+      }
+    }
+  }
+}
+
+void PressureModel::spread_field(PadState& st) {
+  // Separable Gaussian with zero padding: rows first into scratch, then columns into spread.
+  const int rx = static_cast<int>(st.kernel_x.size() / 2);
+  const int ry = static_cast<int>(st.kernel_y.size() / 2);
+  for (int j = 0; j < st.ny; ++j) {
+    for (int i = 0; i < st.nx; ++i) {
+      double acc = 0;
+      const int k0 = std::max(-rx, -i), k1 = std::min(rx, st.nx - 1 - i);
+      for (int k = k0; k <= k1; ++k) acc += st.kernel_x[static_cast<std::size_t>(k + rx)] * st.penetration(j, i + k);
+      st.scratch(j, i) = acc;
+    }
+  }
+  for (int j = 0; j < st.ny; ++j) {
+    const int k0 = std::max(-ry, -j), k1 = std::min(ry, st.ny - 1 - j);
+    for (int i = 0; i < st.nx; ++i) {
+      double acc = 0;
+      for (int k = k0; k <= k1; ++k) acc += st.kernel_y[static_cast<std::size_t>(k + ry)] * st.scratch(j + k, i);
+      st.spread(j, i) = acc;
+    }
+  }
+}
+
+void PressureModel::compute(const world::World& world, Eigen::VectorXd& pressure_kpa,
+                            std::array<double, 2>& normal_force_n) {
+  const world::Gripper& g = world.gripper();
+  btDispatcher* dispatcher = const_cast<world::World&>(world).dynamics().getDispatcher();
+  const double dt = world.dt();
+  for (int p = 0; p < 2; ++p) {
+    PadState& st = pads_[p];
+    const world::SimBody& jaw = g.jaw(p);
+    const Eigen::Isometry3d pad_pose = jaw.frame_pose();
+    const Eigen::Isometry3d pad_inv = pad_pose.inverse();
+    const Eigen::Vector3d n_world = g.pad_inward_normal(p);
+    const double inward = p == 0 ? 1.0 : -1.0;
+
+    touching_.clear();
+    contact_points_.clear();
+    double force = 0;
+    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+      const btPersistentManifold* man = dispatcher->getManifoldByIndexInternal(m);
+      const bool jaw_is_0 = man->getBody0() == jaw.body.get();
+      if (!jaw_is_0 && man->getBody1() != jaw.body.get()) continue;
+      const btCollisionObject* other = jaw_is_0 ? man->getBody1() : man->getBody0();
+      const auto* other_body = static_cast<const world::SimBody*>(other->getUserPointer());
+      if (other_body == nullptr || other_body == &g.palm()) continue;
+      bool touches = false;
+      for (int k = 0; k < man->getNumContacts(); ++k) {
+        const btManifoldPoint& pt = man->getContactPoint(k);
+        if (pt.getDistance() > kTouchDistance) continue;
+        touches = true;
+        const btVector3& on_jaw = jaw_is_0 ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
+        const Eigen::Vector3d local = pad_inv * world::to_eigen(on_jaw);
+        const bool on_foam = std::abs(local.x()) <= pad_half_size_m_.x() + 0.001 &&
+                             std::abs(local.y()) <= pad_half_size_m_.y() + 0.001 &&
+                             inward * local.z() >= -foam_m_ - 0.001 && inward * local.z() <= 0.001;
+        if (!on_foam) continue;
+        const double f = pt.getAppliedImpulse() / dt * std::abs(world::to_eigen(pt.m_normalWorldOnB).dot(n_world));
+        force += f;
+        contact_points_.emplace_back(local.x(), local.y(), f);
+      }
+      if (touches && std::find(touching_.begin(), touching_.end(), other_body) == touching_.end()) {
+        touching_.push_back(other_body);
+      }
+    }
+    normal_force_n[p] = force;
+
+    st.penetration.setZero();
+    for (const world::SimBody* b : touching_) penetration_from_body(p, *b, pad_pose);
+    if (st.penetration.sum() <= 0.0 && force > 0.0) {
+      // Touching within the collision margin: put the force at the contact points.
+      for (const auto& c : contact_points_) {
+        const int i = static_cast<int>(std::lround((c.x() - st.x0) / st.dx));
+        const int j = static_cast<int>(std::lround((c.y() - st.y0) / st.dy));
+        if (i >= 0 && i < st.nx && j >= 0 && j < st.ny) st.penetration(j, i) += c.z();
+      }
+    }
+    spread_field(st);
+
+    // Cell means of the spread field, then the scale that makes sum(p * area) = force.
+    const int s = st.s;
+    const double inv_samples = 1.0 / (s * s);
+    double total = 0;
+    for (int r = 0; r < st.rows + 2 * st.border; ++r) {
+      for (int c = 0; c < st.cols + 2 * st.border; ++c) {
+        total += st.spread.block(r * s, c * s, s, s).sum() * inv_samples;
+      }
+    }
+    const double scale_kpa = (total > 0.0 && force > 0.0) ? force / (total * st.cell_area) / 1000.0 : 0.0;
+    const int offset = layout_->pad_offset(p);
+    for (int r = 0; r < st.rows; ++r) {
+      for (int c = 0; c < st.cols; ++c) {
+        const double mean = st.spread.block((r + st.border) * s, (c + st.border) * s, s, s).sum() * inv_samples;
+        pressure_kpa[offset + r * st.cols + c] = mean * scale_kpa;
+      }
+    }
+  }
+}
+
+}  // namespace tactus::sensors
