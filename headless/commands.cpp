@@ -6,7 +6,15 @@ const std::vector<Command>& all_commands() {
   static const std::vector<Command> commands = {
       simulate_command(),
       grasp_command(),
+      calibrate_command(),
       bench_command(),
+      similarity_command(),
+      pca_command(),
+      phases_command(),
+      dtw_command(),
+#ifdef TACTUS_HAVE_RENDER
+      render_command(),
+#endif
   };
   return commands;
 }

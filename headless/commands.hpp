@@ -6,6 +6,14 @@ namespace tactus::cli {
 
 Command simulate_command();
 Command grasp_command();
+Command calibrate_command();
 Command bench_command();
+Command similarity_command();  // cmd_similarity.cpp: tactile kernel similarity matrix
+Command pca_command();         // cmd_pca.cpp: PCA of tactile frames
+Command phases_command();      // cmd_phases.cpp: action phases (spectral clustering)
+Command dtw_command();         // cmd_dtw.cpp: DTW similarity of tactile series
+#ifdef TACTUS_HAVE_RENDER
+Command render_command();  // cmd_render.cpp: needs the renderer (built with the app)
+#endif
 
 }  // namespace tactus::cli

@@ -5,6 +5,7 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
 
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -33,7 +34,9 @@ EglContext::EglContext() {
   if (eglInitialize(dpy, nullptr, nullptr) != EGL_TRUE) throw std::runtime_error(egl_error("eglInitialize"));
   display_ = dpy;
   if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) throw std::runtime_error(egl_error("eglBindAPI(OpenGL)"));
-  const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  // No surface is ever made (rendering goes to framebuffer objects), so any surface type will do;
+  // the default (EGL_WINDOW_BIT) matches no surfaceless config.
+  const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE};
   EGLConfig config = nullptr;
   EGLint count = 0;
   if (eglChooseConfig(dpy, config_attribs, &config, 1, &count) != EGL_TRUE || count < 1) {

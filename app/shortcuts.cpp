@@ -1,0 +1,57 @@
+#include "app/shortcuts.hpp"
+
+namespace tactus::app {
+
+namespace {
+constexpr Modifiers kNone{};
+constexpr Modifiers kShift{true, false, false};
+constexpr Modifiers kCtrl{false, true, false};
+}  // namespace
+
+const std::vector<Shortcut>& shortcuts() {
+  static const std::vector<Shortcut> table = {
+      {Key::kSpace, kNone, "Space", "play / pause the simulation", intent::TogglePlay{}},
+      {Key::kPeriod, kNone, ".", "single step: one tactile frame (20 ms)", intent::Step{20}},
+      {Key::kPeriod, kShift, "Shift+.", "single step: one physics step (1 ms)", intent::Step{1}},
+      {Key::kR, kCtrl, "Ctrl+R", "reset the scene", intent::ResetScene{}},
+      {Key::kRightBracket, kNone, "]", "simulation twice as fast (up to 4x)", intent::ScaleSpeed{2.0}},
+      {Key::kLeftBracket, kNone, "[", "simulation half as fast (down to 1/16x)", intent::ScaleSpeed{0.5}},
+      {Key::k1, kNone, "1", "simulation in real time (1x)", intent::SetSpeed{1.0}},
+      {Key::kO, kNone, "O", "open the jaws", intent::OpenJaws{}},
+      {Key::kC, kNone, "C", "close the jaws with the grip force", intent::CloseJaws{}},
+      {Key::kG, kNone, "G", "toggle the jaws (open / close)", intent::ToggleJaws{}},
+      {Key::kEqual, kNone, "+ (=)", "grip force +1 N", intent::AdjustGripForce{1.0}},
+      {Key::kMinus, kNone, "-", "grip force -1 N", intent::AdjustGripForce{-1.0}},
+      {Key::kV, kNone, "V", "reset the view", intent::ResetView{}},
+      {Key::kHome, kNone, "Home", "reset the view", intent::ResetView{}},
+      {Key::kT, kNone, "T", "pads' cells tinted by pressure in the 3D view: on / off", intent::ToggleTint{}},
+      {Key::kF12, kNone, "F12", "screenshot of the window to PNG", intent::Screenshot{}},
+      {Key::kP, kCtrl, "Ctrl+P", "screenshot of the window to PNG", intent::Screenshot{}},
+      {Key::kF1, kNone, "F1", "this help", intent::ToggleHelp{}},
+      {Key::kEscape, kNone, "Esc", "cancel a drag (the hand returns) / close the help", intent::CancelDrag{}},
+      {Key::kQ, kCtrl, "Ctrl+Q", "quit", intent::Quit{}},
+  };
+  return table;
+}
+
+std::optional<Intent> intent_for(const KeyPress& press) {
+  for (const auto& s : shortcuts()) {
+    if (s.key == press.key && s.mods == press.mods) return s.intent;
+  }
+  return std::nullopt;
+}
+
+const std::vector<MouseControl>& mouse_controls() {
+  static const std::vector<MouseControl> table = {
+      {"Left-drag on the gripper", "teach: the hand follows the mouse in the plane facing you"},
+      {"Shift + left-drag on the gripper", "teach: move the hand along the view axis (up = away)"},
+      {"Ctrl + left-drag on the gripper", "teach: turn the hand about the vertical"},
+      {"Left-drag elsewhere", "orbit the camera"},
+      {"Right- or middle-drag, Shift + left-drag elsewhere", "pan the camera"},
+      {"Wheel", "zoom"},
+      {"Hover a heat-map cell", "pressure of that cell"},
+  };
+  return table;
+}
+
+}  // namespace tactus::app

@@ -1,0 +1,92 @@
+#pragma once
+// The studio without its window: the simulation session, the camera, the teaching and viewport
+// controllers, the live tactile monitor and the view settings, driven by one FrameInput per UI
+// frame and by intents. The ImGui layer (ui.cpp, panels/) only draws this state and posts
+// intents; tests drive a Studio directly. No GUI code.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/input.hpp"
+#include "app/intents.hpp"
+#include "app/sim_session.hpp"
+#include "app/tactile_monitor.hpp"
+#include "app/teach_controller.hpp"
+#include "app/viewport_controller.hpp"
+#include "engine/render/camera.hpp"
+#include "engine/render/scene_renderer.hpp"
+
+namespace tactus::app {
+
+struct StudioOptions {
+  std::string scene = "scrape";
+  std::uint64_t seed = 0;
+  SessionSettings session;
+  TeachSettings teach;
+  SimSession::Clock clock;  // default: steady clock
+};
+
+struct ViewSettings {
+  bool tint_pads = true;
+  double tint_max_kpa = 60.0;  // heat maps and 3D tint share the scale
+  bool auto_scale = false;     // scale top = the largest pressure of the current frame (>= 5 kPa)
+  bool shadows = true;
+  bool grid = true;
+  bool show_help = false;
+};
+
+struct FrameInput {
+  PointerState pointer;
+  bool ui_has_mouse = false;     // the GUI owns the mouse (over a panel / widget active)
+  bool ui_has_keyboard = false;  // a text field has focus: shortcuts off
+  std::vector<KeyPress> keys;    // pressed this frame
+  render::Viewport viewport;     // the 3D view's rectangle in window pixels
+  double wall_dt_s = 0.0;        // since the previous frame
+};
+
+class Studio {
+ public:
+  explicit Studio(const StudioOptions& options);
+
+  void post(Intent intent) { pending_.push_back(std::move(intent)); }
+  void apply(const Intent& intent);
+  // One UI frame: shortcuts -> intents, posted intents, mouse gestures, then real-time physics.
+  void frame(const FrameInput& input);
+
+  [[nodiscard]] SimSession& session() { return session_; }
+  [[nodiscard]] TeachController& teach() { return teach_; }
+  [[nodiscard]] ViewportController& viewport() { return viewport_; }
+  [[nodiscard]] TactileMonitor& monitor() { return monitor_; }
+  [[nodiscard]] render::OrbitCamera& camera() { return camera_; }
+  [[nodiscard]] ViewSettings& view() { return view_; }
+  [[nodiscard]] const render::Viewport& last_viewport() const { return last_viewport_; }
+  [[nodiscard]] const std::vector<std::string>& scene_names() const { return scene_names_; }
+
+  [[nodiscard]] double scale_max_kpa() const;  // the colour scale in use
+  [[nodiscard]] render::RenderOptions render_options() const;
+
+  // Screenshot paths requested this frame ("" = choose a name); the window layer takes them.
+  std::vector<std::string> take_screenshot_requests();
+  [[nodiscard]] bool quit_requested() const { return quit_; }
+  void set_message(std::string m) { message_ = std::move(m); }
+  [[nodiscard]] const std::string& message() const { return message_; }
+  [[nodiscard]] long long frames() const { return frames_; }
+
+ private:
+  SimSession session_;
+  TeachController teach_;
+  ViewportController viewport_;
+  TactileMonitor monitor_;
+  render::OrbitCamera camera_;
+  ViewSettings view_;
+  std::vector<Intent> pending_;
+  std::vector<std::string> screenshots_;
+  std::vector<std::string> scene_names_;
+  render::Viewport last_viewport_;
+  std::string message_;
+  std::string scene_shown_;
+  bool quit_ = false;
+  long long frames_ = 0;
+};
+
+}  // namespace tactus::app
