@@ -12,6 +12,10 @@ const std::vector<Command>& all_commands() {
       pca_command(),
       phases_command(),
       dtw_command(),
+      dmp_fit_command(),
+      dmp_rollout_command(),
+      reps_update_command(),
+      reps_sample_command(),
 #ifdef TACTUS_HAVE_RENDER
       render_command(),
 #endif

@@ -12,6 +12,10 @@ Command similarity_command();  // cmd_similarity.cpp: tactile kernel similarity 
 Command pca_command();         // cmd_pca.cpp: PCA of tactile frames
 Command phases_command();      // cmd_phases.cpp: action phases (spectral clustering)
 Command dtw_command();         // cmd_dtw.cpp: DTW similarity of tactile series
+Command dmp_fit_command();      // cmd_dmp.cpp: DMP from demonstration CSVs
+Command dmp_rollout_command();  // cmd_dmp.cpp: run a saved DMP into a CSV
+Command reps_update_command();  // cmd_reps.cpp: one episodic REPS update
+Command reps_sample_command();  // cmd_reps.cpp: draw episode parameters from a policy
 #ifdef TACTUS_HAVE_RENDER
 Command render_command();  // cmd_render.cpp: needs the renderer (built with the app)
 #endif
