@@ -1,0 +1,158 @@
+#include "algorithms/localization/icp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "algorithms/common/angles.hpp"
+#include "algorithms/localization/rigid_transform.hpp"
+
+namespace tactus::localization {
+
+namespace {
+
+constexpr double kCmPerM = 100.0;
+
+void check_params(const IcpParams& p) {
+  if (!(p.appearance_weight_cm_per_kpa >= 0.0)) throw std::invalid_argument("icp: weight must be >= 0");
+  if (p.max_iterations < 1) throw std::invalid_argument("icp: max_iterations must be >= 1");
+  if (p.starts < 1) throw std::invalid_argument("icp: starts must be >= 1");
+}
+
+Eigen::VectorXd joint_vector(const Eigen::Vector2d& p_m, const Appearance& a, double w) {
+  Eigen::VectorXd v(2 + kPatchCells);
+  v.head<2>() = kCmPerM * p_m;
+  v.tail<kPatchCells>() = w * a;
+  return v;
+}
+
+}  // namespace
+
+IcpModel make_icp_model(const IcpParams& params, Eigen::Matrix2Xd points_m,
+                        Eigen::MatrixXd appearances_kpa) {
+  check_params(params);
+  if (appearances_kpa.rows() != kPatchCells || appearances_kpa.cols() != points_m.cols()) {
+    throw std::invalid_argument("icp model: " + std::to_string(points_m.cols()) + " points but " +
+                                std::to_string(appearances_kpa.cols()) + " appearances of " +
+                                std::to_string(appearances_kpa.rows()) + " values (expected " +
+                                std::to_string(kPatchCells) + ")");
+  }
+  IcpModel m;
+  m.params = params;
+  const Eigen::Index n = points_m.cols();
+  Eigen::MatrixXd joint(2 + kPatchCells, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    joint.col(j) = joint_vector(points_m.col(j), appearances_kpa.col(j),
+                                params.appearance_weight_cm_per_kpa);
+  }
+  if (n > 0) m.centroid_m = points_m.rowwise().mean();
+  m.points_m = std::move(points_m);
+  m.appearances_kpa = std::move(appearances_kpa);
+  m.joint = NearestNeighbors(std::move(joint));
+  return m;
+}
+
+IcpModel fit_icp(const std::vector<TrainingGrasp>& grasps, const IcpParams& params) {
+  std::size_t n = 0;
+  for (const auto& g : grasps) n += g.observations.size();
+  Eigen::Matrix2Xd pts(2, static_cast<Eigen::Index>(n));
+  Eigen::MatrixXd app(kPatchCells, static_cast<Eigen::Index>(n));
+  Eigen::Index j = 0;
+  for (const auto& g : grasps) {
+    const Se2 to_object = g.object_pose.inverse();
+    for (const auto& o : g.observations) {
+      pts.col(j) = to_object.apply(o.position_m);
+      app.col(j) = o.appearance_kpa;
+      ++j;
+    }
+  }
+  return make_icp_model(params, std::move(pts), std::move(app));
+}
+
+IcpAlignment icp_align(const IcpModel& model, const std::vector<Observation>& observations,
+                       const Se2& start) {
+  const IcpParams& p = model.params;
+  const Eigen::Index n = static_cast<Eigen::Index>(observations.size());
+  IcpAlignment out;
+  out.hand_to_object = start;
+  if (n == 0 || model.size() == 0) return out;
+  Eigen::Matrix2Xd a(2, n), b(2, n);
+  Eigen::VectorXd query(2 + kPatchCells);
+  double previous = 0.0;
+  for (int it = 1; it <= p.max_iterations; ++it) {
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Observation& o = observations[static_cast<std::size_t>(i)];
+      a.col(i) = out.hand_to_object.apply(o.position_m);
+      query.head<2>() = kCmPerM * a.col(i);
+      query.tail<kPatchCells>() = p.appearance_weight_cm_per_kpa * o.appearance_kpa;
+      const Neighbor nb = model.joint.nearest(query);
+      b.col(i) = model.points_m.col(nb.index);
+      sum += nb.distance;
+    }
+    const double mean = sum / static_cast<double>(n);
+    out.mean_distance_cm = mean;
+    out.iterations = it;
+    if (mean <= p.threshold_cm || (it > 1 && previous - mean < p.tolerance_cm)) break;
+    previous = mean;
+    // Accumulate: R_total = R R_total, t_total = R t_total + t.
+    out.hand_to_object = rigid_transform_2d(a, b) * out.hand_to_object;
+  }
+  return out;
+}
+
+std::vector<Se2> icp_starts(const IcpModel& model, const std::vector<Observation>& observations) {
+  const IcpParams& p = model.params;
+  if (p.init == IcpInit::kIdentity || observations.empty()) return {Se2::identity()};
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& o : observations) c += o.position_m;
+  c /= static_cast<double>(observations.size());
+  const int count = p.init == IcpInit::kCentroid ? 1 : p.starts;
+  std::vector<Se2> starts;
+  for (int k = 0; k < count; ++k) {
+    const double phi = wrap_angle(2.0 * kPi * k / count);
+    // Turn by phi about the observed centroid, then move it onto the model centroid.
+    const Se2 turn{0.0, 0.0, phi};
+    const Eigen::Vector2d t = model.centroid_m - turn.apply(c);
+    starts.push_back({t.x(), t.y(), phi});
+  }
+  return starts;
+}
+
+PoseEstimate infer_icp(const IcpModel& model, const std::vector<ObservedGrasp>& grasps) {
+  PoseEstimate est;
+  est.score_name = "mean_residual_cm";
+  std::vector<Observation> cloud;
+  for (const auto& g : grasps) {
+    for (const auto& o : g.observations) cloud.push_back(transformed(o, g.to_common));
+  }
+  est.observation_count = static_cast<int>(cloud.size());
+  if (cloud.empty() || model.size() == 0) return est;
+  std::vector<PoseMode> ends;
+  for (const Se2& s : icp_starts(model, cloud)) {
+    const IcpAlignment al = icp_align(model, cloud, s);
+    ends.push_back({al.hand_to_object.inverse(), al.mean_distance_cm, 1});
+  }
+  std::stable_sort(ends.begin(), ends.end(),
+                   [](const PoseMode& x, const PoseMode& y) { return x.score < y.score; });
+  const IcpParams& p = model.params;
+  for (const auto& e : ends) {
+    bool merged = false;
+    for (auto& m : est.modes) {
+      const double dp = (m.pose.translation() - e.pose.translation()).norm();
+      const double dt = std::abs(angle_diff(m.pose.theta, e.pose.theta));
+      if (dp < p.merge_position_m && dt < p.merge_angle_rad) {
+        ++m.support;
+        merged = true;
+        break;
+      }
+    }
+    if (!merged) est.modes.push_back(e);
+  }
+  est.valid = true;
+  est.pose = est.modes.front().pose;
+  return est;
+}
+
+}  // namespace tactus::localization

@@ -1,0 +1,33 @@
+#pragma once
+// Mode seeking on a kernel density of SE(2) (thesis 2.3.2, [Che95]): mean-shift iterations
+// x <- sum_j k((v_j - x)/h) w_j v_j / sum_j k((v_j - x)/h) w_j, started from the particles, and
+// the end points merged into a ranked list of distinct modes.
+#include <vector>
+
+#include "algorithms/localization/kde_se2.hpp"
+#include "algorithms/localization/pose_estimate.hpp"
+
+namespace tactus::localization {
+
+struct MeanShiftParams {
+  int max_iterations = 100;
+  double tolerance = 1e-4;      // stop when a step moves less than this (bandwidth units)
+  // Starts: particles in order of decreasing weight, skipping any within `start_spacing`
+  // bandwidths of a start already taken, at most `max_starts` (0: every particle). Spacing keeps
+  // one start per cluster of near-identical votes, so weak but distinct modes still get a start.
+  int max_starts = 64;
+  double start_spacing = 0.5;
+  double merge_distance = 1.0;  // end points closer than this (bandwidth units) are one mode
+};
+
+// Runs mean shift from `start` to convergence.
+Se2 mean_shift(const Se2Kde& kde, const Se2& start, const MeanShiftParams& params);
+
+// The start particles (indices) chosen as described in MeanShiftParams.
+std::vector<std::size_t> mean_shift_starts(const Se2Kde& kde, const MeanShiftParams& params);
+
+// All modes found from the starts, best (highest density) first; score = density, support =
+// number of starts that converged there. Empty for an empty density.
+std::vector<PoseMode> find_modes(const Se2Kde& kde, const MeanShiftParams& params);
+
+}  // namespace tactus::localization

@@ -1,0 +1,319 @@
+#include "engine/io/grasp_dataset.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "algorithms/common/error.hpp"
+#include "engine/io/atomic_file.hpp"
+#include "engine/io/json_fields.hpp"
+
+namespace tactus::io {
+
+namespace {
+
+namespace jf = json_fields;
+using Json = jf::Json;
+
+constexpr double kCmPerM = 100.0;
+
+// Cell centres in cm rounded to 1e-9 cm (0.1 nm), so a grid written from metres reads as
+// "-7.5" instead of "-7.500000000000001"; far below any calibration's precision.
+double centre_cm(double m) { return std::round(m * kCmPerM * 1e9) / 1e9; }
+
+void check_keys(const Json& obj, const std::vector<std::string>& allowed, const std::string& where) {
+  jf::require_object(obj, where);
+  for (const auto& [key, value] : obj.items()) {
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == key;
+    if (!ok) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(where + ": unknown field '" + key + "' (allowed: " + list + ")");
+    }
+  }
+}
+
+bool valid_symmetry(double deg) {
+  if (deg == 0.0) return true;
+  if (!(deg > 0.0 && deg <= 360.0)) return false;
+  const double n = 360.0 / deg;
+  return std::abs(n - std::round(n)) < 1e-9;
+}
+
+Json info_json(const std::map<std::string, double>& info) {
+  Json j = Json::object();
+  for (const auto& [k, v] : info) j[k] = v;
+  return j;
+}
+
+std::map<std::string, double> info_from_json(const Json& j, const std::string& where) {
+  jf::require_object(j, where);
+  std::map<std::string, double> out;
+  for (const auto& [k, v] : j.items()) out[k] = jf::finite_number(v, where + "." + k);
+  return out;
+}
+
+void check_info(const std::map<std::string, double>& info, const std::string& where) {
+  for (const auto& [k, v] : info) {
+    if (k.empty()) throw InputError(where + ": info names must not be empty");
+    if (!std::isfinite(v)) throw InputError(where + ": info '" + k + "' is not a finite number");
+  }
+}
+
+Json layout_json(const SensorLayout& layout) {
+  Json pads = Json::array();
+  for (const auto& p : layout.pads) {
+    Json centers = Json::array();
+    for (int i = 0; i < p.cells(); ++i) {
+      centers.push_back({centre_cm(p.cell_centers_m(0, i)), centre_cm(p.cell_centers_m(1, i))});
+    }
+    pads.push_back({{"rows", p.rows}, {"cols", p.cols}, {"cell_centers_cm", centers}});
+  }
+  return {{"pads", pads}};
+}
+
+std::shared_ptr<const SensorLayout> layout_from_json(const Json& j, const std::string& where) {
+  check_keys(j, {"pads"}, where);
+  const Json& pads = jf::member(j, "pads", where);
+  if (!pads.is_array() || pads.empty()) throw InputError(where + ".pads: expected a non-empty list of pads");
+  auto layout = std::make_shared<SensorLayout>();
+  for (std::size_t p = 0; p < pads.size(); ++p) {
+    const std::string at = where + ".pads[" + std::to_string(p) + "]";
+    check_keys(pads[p], {"rows", "cols", "cell_centers_cm"}, at);
+    PadLayout pad;
+    pad.rows = static_cast<int>(jf::integer(jf::member(pads[p], "rows", at), 1, 1024, at + ".rows"));
+    pad.cols = static_cast<int>(jf::integer(jf::member(pads[p], "cols", at), 1, 1024, at + ".cols"));
+    const Eigen::MatrixXd c =
+        jf::matrix(jf::member(pads[p], "cell_centers_cm", at), at + ".cell_centers_cm", pad.cells(), 2);
+    pad.cell_centers_m = c.transpose() / kCmPerM;
+    layout->pads.push_back(std::move(pad));
+  }
+  return layout;
+}
+
+Json pose_json(const scene::InHandPose& p) {
+  return {{"x_cm", p.x_cm}, {"y_cm", p.y_cm}, {"angle_deg", p.angle_deg}};
+}
+
+Json frame_pressure_json(const TactileImage& image) {
+  Json pads = Json::array();
+  for (int p = 0; p < image.layout->pad_count(); ++p) {
+    const auto& pl = image.layout->pads[p];
+    Json rows = Json::array();
+    for (int r = 0; r < pl.rows; ++r) {
+      Json row = Json::array();
+      for (int c = 0; c < pl.cols; ++c) row.push_back(image.at(p, r, c));
+      rows.push_back(std::move(row));
+    }
+    pads.push_back(std::move(rows));
+  }
+  return pads;
+}
+
+}  // namespace
+
+std::string frame_choice_name(FrameChoice c) { return c == FrameChoice::kLast ? "last" : "mean"; }
+
+FrameChoice frame_choice_from_name(const std::string& name) {
+  if (name == "last") return FrameChoice::kLast;
+  if (name == "mean") return FrameChoice::kMean;
+  throw InputError("frames '" + name + "' is not allowed; choose last|mean");
+}
+
+TactileImage grasp_image(const GraspRecord& grasp, FrameChoice choice) {
+  if (grasp.frames.empty()) throw InputError("grasp " + std::to_string(grasp.index) + " has no tactile frame");
+  if (choice == FrameChoice::kLast) return grasp.frames.back().pressure;
+  TactileImage mean = grasp.frames.front().pressure;
+  for (std::size_t f = 1; f < grasp.frames.size(); ++f) mean.pressure_kpa += grasp.frames[f].pressure.pressure_kpa;
+  mean.pressure_kpa /= static_cast<double>(grasp.frames.size());
+  return mean;
+}
+
+void validate_grasp_dataset(const GraspDataset& d) {
+  const std::string where = "grasp dataset '" + d.object + "'";
+  if (d.object.empty()) throw InputError("grasp dataset: the object name is empty");
+  if (!valid_symmetry(d.symmetry_deg)) {
+    throw InputError(where + ": symmetry_deg must be 0 or a divisor of 360, got " + std::to_string(d.symmetry_deg));
+  }
+  if (!d.layout || d.layout->pad_count() == 0) throw InputError(where + ": no sensor layout");
+  for (int p = 0; p < d.layout->pad_count(); ++p) {
+    const auto& pl = d.layout->pads[p];
+    if (pl.cell_centers_m.cols() != pl.cells() || !pl.cell_centers_m.allFinite()) {
+      throw InputError(where + ": pad " + std::to_string(p) + " needs " + std::to_string(pl.cells()) +
+                       " finite cell centres");
+    }
+  }
+  if (!std::isfinite(d.grip_force_n) || d.grip_force_n < 0.0) throw InputError(where + ": grip_force_n must be >= 0");
+  if (d.source.empty()) throw InputError(where + ": source is empty");
+  check_info(d.info, where);
+  std::set<int> seen;
+  for (const auto& g : d.grasps) {
+    const std::string at = where + ": grasp " + std::to_string(g.index);
+    if (g.index < 0) throw InputError(at + ": index must be >= 0");
+    if (!seen.insert(g.index).second) throw InputError(at + ": index used twice");
+    if (g.true_pose && !(std::isfinite(g.true_pose->x_cm) && std::isfinite(g.true_pose->y_cm) &&
+                         std::isfinite(g.true_pose->angle_deg))) {
+      throw InputError(at + ": true pose is not finite");
+    }
+    if (g.frames.empty()) throw InputError(at + ": no tactile frame");
+    for (std::size_t f = 0; f < g.frames.size(); ++f) {
+      const auto& fr = g.frames[f];
+      const std::string af = at + ", frame " + std::to_string(f);
+      if (!std::isfinite(fr.t_s)) throw InputError(af + ": time is not finite");
+      if (!fr.pressure.layout || fr.pressure.pressure_kpa.size() != d.layout->total_cells()) {
+        throw InputError(af + ": expected " + std::to_string(d.layout->total_cells()) + " pressure values");
+      }
+      if (!fr.pressure.pressure_kpa.allFinite()) throw InputError(af + ": a pressure is not finite");
+    }
+    check_info(g.info, at);
+  }
+}
+
+std::string format_grasp_dataset(const GraspDataset& d) {
+  validate_grasp_dataset(d);
+  Json header;
+  header["format"] = kGraspDatasetFormat;
+  header["version"] = kGraspDatasetVersion;
+  header["object"] = d.object;
+  header["symmetry_deg"] = d.symmetry_deg;
+  header["grip_force_n"] = d.grip_force_n;
+  header["seed"] = d.seed ? Json(*d.seed) : Json(nullptr);
+  header["source"] = d.source;
+  header["grasp_count"] = d.grasps.size();
+  header["units"] = {{"position", "cm"}, {"angle", "deg"}, {"pressure", "kPa"}, {"time", "s"}};
+  header["layout"] = layout_json(*d.layout);
+  if (!d.notes.empty()) header["notes"] = d.notes;
+  if (!d.info.empty()) header["info"] = info_json(d.info);
+  std::string out = header.dump() + "\n";
+  for (const auto& g : d.grasps) {
+    Json line;
+    line["index"] = g.index;
+    line["true_pose"] = g.true_pose ? pose_json(*g.true_pose) : Json(nullptr);
+    Json frames = Json::array();
+    for (const auto& f : g.frames) {
+      // The image is written in the dataset's layout (same cell count, checked above).
+      const TactileImage img(d.layout, f.pressure.pressure_kpa);
+      frames.push_back({{"t", f.t_s}, {"pressure_kpa", frame_pressure_json(img)}});
+    }
+    line["frames"] = std::move(frames);
+    if (!g.info.empty()) line["info"] = info_json(g.info);
+    out += line.dump() + "\n";
+  }
+  return out;
+}
+
+void write_grasp_dataset(const std::filesystem::path& path, const GraspDataset& dataset) {
+  write_file_atomic(path, format_grasp_dataset(dataset));
+}
+
+GraspDataset parse_grasp_dataset(const std::string& text, const std::string& source) {
+  GraspDataset d;
+  bool have_header = false;
+  long long declared_count = 0;
+  std::set<int> seen;
+  std::size_t pos = 0;
+  int line_no = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    const std::string where = source + ":" + std::to_string(line_no);
+    const Json j = jf::parse(line, where);
+    if (!j.is_object()) throw InputError(where + ": expected a JSON object on every line");
+    if (!have_header) {
+      jf::require_format(j, kGraspDatasetFormat, kGraspDatasetVersion, where);
+      check_keys(j, {"format", "version", "object", "symmetry_deg", "grip_force_n", "seed", "source",
+                     "grasp_count", "units", "layout", "notes", "info"},
+                 where);
+      d.object = jf::text(jf::member(j, "object", where), where + ": field 'object'");
+      if (d.object.empty()) throw InputError(where + ": field 'object' is empty");
+      d.symmetry_deg = jf::finite_number(jf::member(j, "symmetry_deg", where), where + ": field 'symmetry_deg'");
+      if (!valid_symmetry(d.symmetry_deg)) {
+        throw InputError(where + ": field 'symmetry_deg': must be 0 or a divisor of 360 (180 for a roll of tape)");
+      }
+      d.grip_force_n = jf::finite_number(jf::member(j, "grip_force_n", where), where + ": field 'grip_force_n'");
+      if (d.grip_force_n < 0.0) throw InputError(where + ": field 'grip_force_n': must be >= 0");
+      const Json& seed = jf::member(j, "seed", where);
+      if (!seed.is_null()) {
+        d.seed = static_cast<std::uint64_t>(
+            jf::integer(seed, 0, 9223372036854775807LL, where + ": field 'seed' (an integer or null)"));
+      }
+      d.source = jf::text(jf::member(j, "source", where), where + ": field 'source'");
+      declared_count = jf::integer(jf::member(j, "grasp_count", where), 0, 100000000, where + ": field 'grasp_count'");
+      const Json& units = jf::member(j, "units", where);
+      const std::vector<std::pair<std::string, std::string>> expected = {
+          {"position", "cm"}, {"angle", "deg"}, {"pressure", "kPa"}, {"time", "s"}};
+      check_keys(units, {"position", "angle", "pressure", "time"}, where + ": field 'units'");
+      for (const auto& [k, v] : expected) {
+        const std::string got = jf::text(jf::member(units, k, where + ": field 'units'"), where + ": field 'units." + k + "'");
+        if (got != v) {
+          throw InputError(where + ": field 'units." + k + "' is '" + got + "'; this version needs '" + v + "'");
+        }
+      }
+      d.layout = layout_from_json(jf::member(j, "layout", where), where + ": field 'layout'");
+      if (j.contains("notes")) d.notes = jf::text(j["notes"], where + ": field 'notes'");
+      if (j.contains("info")) d.info = info_from_json(j["info"], where + ": field 'info'");
+      have_header = true;
+      continue;
+    }
+    check_keys(j, {"index", "true_pose", "frames", "info"}, where);
+    GraspRecord g;
+    g.index = static_cast<int>(jf::integer(jf::member(j, "index", where), 0, 2147483647, where + ": field 'index'"));
+    if (!seen.insert(g.index).second) {
+      throw InputError(where + ": field 'index': grasp " + std::to_string(g.index) + " appears twice");
+    }
+    const Json& tp = jf::member(j, "true_pose", where);
+    if (!tp.is_null()) {
+      const std::string at = where + ": field 'true_pose'";
+      check_keys(tp, {"x_cm", "y_cm", "angle_deg"}, at);
+      scene::InHandPose p;
+      p.x_cm = jf::finite_number(jf::member(tp, "x_cm", at), at + ".x_cm");
+      p.y_cm = jf::finite_number(jf::member(tp, "y_cm", at), at + ".y_cm");
+      p.angle_deg = jf::finite_number(jf::member(tp, "angle_deg", at), at + ".angle_deg");
+      g.true_pose = p;
+    }
+    const Json& frames = jf::member(j, "frames", where);
+    if (!frames.is_array() || frames.empty()) {
+      throw InputError(where + ": field 'frames': expected a non-empty list of frames");
+    }
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      const std::string at = where + ": field 'frames[" + std::to_string(f) + "]";
+      check_keys(frames[f], {"t", "pressure_kpa"}, at + "'");
+      GraspFrame fr;
+      fr.t_s = jf::finite_number(jf::member(frames[f], "t", at + "'"), at + ".t'");
+      const Json& pads = jf::member(frames[f], "pressure_kpa", at + "'");
+      const int pad_count = d.layout->pad_count();
+      if (!pads.is_array() || static_cast<int>(pads.size()) != pad_count) {
+        throw InputError(at + ".pressure_kpa': expected one image per pad (" + std::to_string(pad_count) + ")");
+      }
+      fr.pressure = TactileImage(d.layout);
+      for (int p = 0; p < pad_count; ++p) {
+        const auto& pl = d.layout->pads[p];
+        const Eigen::MatrixXd m = jf::matrix(pads[static_cast<std::size_t>(p)],
+                                             at + ".pressure_kpa[" + std::to_string(p) + "]'", pl.rows, pl.cols);
+        for (int r = 0; r < pl.rows; ++r) {
+          for (int c = 0; c < pl.cols; ++c) fr.pressure.at(p, r, c) = m(r, c);
+        }
+      }
+      g.frames.push_back(std::move(fr));
+    }
+    if (j.contains("info")) g.info = info_from_json(j["info"], where + ": field 'info'");
+    d.grasps.push_back(std::move(g));
+  }
+  if (!have_header) throw InputError(source + ": empty file; expected a " + std::string(kGraspDatasetFormat) + " header line");
+  if (static_cast<long long>(d.grasps.size()) != declared_count) {
+    throw InputError(source + ": the header declares grasp_count " + std::to_string(declared_count) + " but the file has " +
+                     std::to_string(d.grasps.size()) + " grasp lines (truncated file?)");
+  }
+  return d;
+}
+
+GraspDataset read_grasp_dataset(const std::filesystem::path& path) {
+  return parse_grasp_dataset(read_file(path), path.string());
+}
+
+}  // namespace tactus::io

@@ -1,0 +1,385 @@
+// tactus-headless localize, localize fit, localize infer, localize synth: in-hand localization
+// (docs/localization.md).
+#include <string>
+#include <vector>
+
+#include "algorithms/common/angles.hpp"
+#include "algorithms/common/error.hpp"
+#include "algorithms/common/rng.hpp"
+#include "algorithms/localization/pose_error.hpp"
+#include "algorithms/localization/synthetic.hpp"
+#include "engine/io/grasp_dataset.hpp"
+#include "engine/io/localization_model_json.hpp"
+#include "engine/tasks/localization_eval.hpp"
+#include "headless/commands.hpp"
+
+namespace tactus::cli {
+
+namespace {
+
+namespace loc = localization;
+
+constexpr double kCmPerM = 100.0;
+
+const std::vector<std::string> kMethods = {"voting", "icp", "phor"};
+
+// Options of the features and of every method; a method ignores the others' options.
+std::vector<OptionSpec> method_options() {
+  return {
+      {"--threshold-kpa", "T", "a cell is an observation above T kPa, 0 .. 1000 (default 2)"},
+      {"--frames", "last|mean", "image of a grasp: its last frame or the mean of its frames (default last)"},
+      {"--neighbors", "K", "voting: nearest appearances per patch, 1 .. 1000 (default 5)"},
+      {"--bandwidth-cm", "H", "voting, phor: kernel bandwidth of positions, 0.01 .. 100 (default voting 2, phor 1)"},
+      {"--bandwidth-deg", "A", "voting, phor: kernel bandwidth of angles, 0.1 .. 180 (default voting 20, phor 15)"},
+      {"--relative-pose", "patch|hand", "voting: relative poses in the patch's frame or, as the thesis writes, in hand axes (default patch)"},
+      {"--grid-rotations", "1|2|4", "voting: also store each training patch turned by quarter/half turns (default 4; 1 with --relative-pose hand)"},
+      {"--mean-shift-starts", "N", "voting, phor: mean-shift starts, 0 = from every particle, 0 .. 1000000 (default 64)"},
+      {"--icp-init", "identity|centroid|multistart", "icp: initialization (default multistart; identity is the thesis's)"},
+      {"--icp-starts", "N", "icp: rotations tried by multistart, 1 .. 360 (default 12)"},
+      {"--icp-weight", "W", "icp: appearance weight w, cm per kPa, 0 .. 1000 (default 0.001)"},
+      {"--icp-iterations", "N", "icp: iteration cap, 1 .. 10000 (default 50)"},
+      {"--codebook", "K", "phor: appearance codebook size, 1 .. 10000 (default 32)"},
+      {"--particles", "M", "phor: particles per density and message, 10 .. 100000 (default 1000)"},
+      {"--seed", "N", "seed of every random choice (default 0)"},
+  };
+}
+
+std::vector<OptionSpec> with(std::vector<OptionSpec> head, const std::vector<OptionSpec>& tail) {
+  head.insert(head.end(), tail.begin(), tail.end());
+  return head;
+}
+
+loc::Method method_arg(const Args& args) { return loc::method_from_name(args.choice("--method", kMethods)); }
+
+tasks::LocalizationSetup setup_from(const Args& args, loc::Method method) {
+  tasks::LocalizationSetup s;
+  s.method = method;
+  s.seed = args.seed();
+  s.features.threshold_kpa = args.number_or("--threshold-kpa", 2.0, 0.0, 1000.0);
+  s.frames = io::frame_choice_from_name(args.choice_or("--frames", {"last", "mean"}, "last"));
+  auto& v = s.params.voting;
+  v.bandwidth = {0.02, deg_to_rad(20.0)};
+  v.neighbors = static_cast<int>(args.integer_or("--neighbors", 5, 1, 1000));
+  const std::string rel = args.choice_or("--relative-pose", {"patch", "hand"}, "patch");
+  v.use_patch_orientation = rel == "patch";
+  v.grid_rotations = static_cast<int>(args.integer_or("--grid-rotations", v.use_patch_orientation ? 4 : 1, 1, 4));
+  if (v.grid_rotations == 3) {
+    throw InputError(args.prefix() + ": --grid-rotations: '3' is not allowed; choose 1|2|4");
+  }
+  if (v.grid_rotations > 1 && !v.use_patch_orientation) {
+    throw InputError(args.prefix() + ": --grid-rotations " + std::to_string(v.grid_rotations) +
+                     " needs --relative-pose patch (turned patches keep their pose only in the patch's frame)");
+  }
+  auto& p = s.params.phor;
+  const bool voting = method == loc::Method::kVoting;
+  const double h_cm = args.number_or("--bandwidth-cm", voting ? 2.0 : 1.0, 0.01, 100.0);
+  const double h_deg = args.number_or("--bandwidth-deg", voting ? 20.0 : 15.0, 0.1, 180.0);
+  v.bandwidth = {h_cm / kCmPerM, deg_to_rad(h_deg)};
+  p.bandwidth = v.bandwidth;
+  const int starts = static_cast<int>(args.integer_or("--mean-shift-starts", 64, 0, 1000000));
+  v.mean_shift.max_starts = starts;
+  p.mean_shift.max_starts = starts;
+  p.codebook_size = static_cast<int>(args.integer_or("--codebook", 32, 1, 10000));
+  p.particles = static_cast<int>(args.integer_or("--particles", 1000, 10, 100000));
+  auto& i = s.params.icp;
+  i.init = loc::icp_init_from_name(args.choice_or("--icp-init", {"identity", "centroid", "multistart"}, "multistart"));
+  i.starts = static_cast<int>(args.integer_or("--icp-starts", 12, 1, 360));
+  i.appearance_weight_cm_per_kpa = args.number_or("--icp-weight", 0.001, 0.0, 1000.0);
+  i.max_iterations = static_cast<int>(args.integer_or("--icp-iterations", 50, 1, 10000));
+  return s;
+}
+
+Json params_json(const tasks::LocalizationSetup& s) {
+  switch (s.method) {
+    case loc::Method::kVoting: return io::voting_params_json(s.params.voting);
+    case loc::Method::kIcp: return io::icp_params_json(s.params.icp);
+    case loc::Method::kPhor: return io::phor_params_json(s.params.phor);
+  }
+  return Json::object();
+}
+
+Json setup_json(const tasks::LocalizationSetup& s) {
+  return {{"threshold_kpa", s.features.threshold_kpa},
+          {"frames", io::frame_choice_name(s.frames)},
+          {"seed", s.seed},
+          {"params", params_json(s)}};
+}
+
+Json pose_cm_deg(const Se2& p) {
+  const scene::InHandPose h = tasks::in_hand_from_pose(p);
+  return {{"x_cm", h.x_cm}, {"y_cm", h.y_cm}, {"angle_deg", h.angle_deg}};
+}
+
+Json estimate_json(const loc::PoseEstimate& e, int max_modes) {
+  Json out;
+  out["observations"] = e.observation_count;
+  out["estimate"] = e.valid ? pose_cm_deg(e.pose) : Json(nullptr);
+  Json modes = Json::array();
+  for (std::size_t m = 0; m < e.modes.size() && static_cast<int>(m) < max_modes; ++m) {
+    Json j = pose_cm_deg(e.modes[m].pose);
+    j[e.score_name] = e.modes[m].score;
+    j["support"] = e.modes[m].support;
+    modes.push_back(std::move(j));
+  }
+  out["mode_count"] = e.modes.size();
+  out["modes"] = std::move(modes);
+  return out;
+}
+
+int modes_arg(const Args& args) { return static_cast<int>(args.integer_or("--modes", 3, 0, 1000)); }
+
+const OptionSpec kModesOption{"--modes", "N", "modes listed per estimate, 0 .. 1000 (default 3)"};
+const OptionSpec kJsonOption{"--json", "", "print one JSON object"};
+
+// ------------------------------------------------------------------ localize (cross-validation)
+
+Command evaluate_command() {
+  CommandSpec spec{
+      "localize",
+      "cross-validate an in-hand localization method on a grasp dataset (loo or l10o)",
+      "loo: a model from all grasps but one localizes that one, for every grasp. l10o: the grasps\n"
+      "are shuffled with --seed and cut into groups of --group-size; a model from the other grasps\n"
+      "localizes each group's observations combined, every grasp mapped into the hand plane of the\n"
+      "group's first grasp by the known relative motion (the same pose observed ten times).\n"
+      "Errors: position in cm, angle in degrees modulo the object's symmetry. The dataset format\n"
+      "is described in docs/localization.md.",
+      with({{"--data", "FILE", "grasp dataset (JSON Lines, format tactus.grasp-dataset)"},
+            {"--method", "voting|icp|phor", "localization method"},
+            {"--cv", "loo|l10o", "cross-validation scheme"},
+            {"--group-size", "N", "l10o: grasps per held-out group, 1 .. grasps - 1 (default 10)"},
+            kModesOption,
+            kJsonOption},
+           method_options())};
+  return {spec, [](const Args& args) {
+            const std::string path = args.text("--data");
+            const loc::Method method = method_arg(args);
+            const std::string cv_name = args.choice("--cv", {"loo", "l10o"});
+            const auto setup = setup_from(args, method);
+            const int group_size = static_cast<int>(args.integer_or("--group-size", 10, 1, 100000000));
+            const int max_modes = modes_arg(args);
+            const io::GraspDataset data = io::read_grasp_dataset(path);
+            const auto cv = cv_name == "loo" ? tasks::CrossValidation::kLeaveOneOut : tasks::CrossValidation::kLeaveGroupOut;
+            progress("localize: " + loc::method_name(method) + " " + cv_name + " on " + std::to_string(data.grasps.size()) +
+                     " grasps of " + data.object);
+            const auto ev = tasks::evaluate_localization(data, setup, cv, group_size);
+            Json out;
+            out["data"] = path;
+            out["object"] = ev.object;
+            out["symmetry_deg"] = data.symmetry_deg;
+            out["method"] = loc::method_name(method);
+            out["cv"] = cv_name;
+            out["group_size"] = ev.group_size;
+            out["grasps"] = ev.grasp_count;
+            out["trials"] = ev.trials.size();
+            out["mean_position_error_cm"] = ev.mean_position_error_cm;
+            out["mean_angle_error_deg"] = ev.mean_angle_error_deg;
+            out["failed"] = ev.failed;
+            out["setup"] = setup_json(setup);
+            Json trials = Json::array();
+            for (const auto& t : ev.trials) {
+              Json j;
+              j["grasps"] = t.grasp_indices;
+              j["true_pose"] = pose_cm_deg(t.truth);
+              const Json e = estimate_json(t.estimate, max_modes);
+              j["estimate"] = e["estimate"];
+              j["position_error_cm"] = t.position_error_cm;
+              j["angle_error_deg"] = t.angle_error_deg;
+              j["observations"] = e["observations"];
+              j["mode_count"] = e["mode_count"];
+              j["modes"] = e["modes"];
+              trials.push_back(std::move(j));
+            }
+            out["per_trial"] = std::move(trials);
+            print_result(out, args.has("--json"));
+            return 0;
+          }};
+}
+
+// ------------------------------------------------------------------ localize fit
+
+Command fit_command() {
+  CommandSpec spec{
+      "localize fit",
+      "build an in-hand localization model from every grasp of a dataset and save it",
+      "Every grasp needs its true pose. The model file (format tactus.localization-model) keeps\n"
+      "the method, its parameters and the feature settings, so `localize infer` applies it as fit.",
+      with({{"--data", "FILE", "grasp dataset (JSON Lines, format tactus.grasp-dataset)"},
+            {"--method", "voting|icp|phor", "localization method"},
+            {"--out", "MODEL", "model file to write (JSON)"},
+            kJsonOption},
+           method_options())};
+  return {spec, [](const Args& args) {
+            const std::string path = args.text("--data");
+            const loc::Method method = method_arg(args);
+            const std::string out_path = args.text("--out");
+            const auto setup = setup_from(args, method);
+            const io::GraspDataset data = io::read_grasp_dataset(path);
+            if (data.grasps.empty()) throw InputError(path + ": no grasps to build a model from");
+            std::vector<int> all(data.grasps.size());
+            for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+            const auto grasps = tasks::training_grasps(data, all, setup);
+            io::LocalizationModelFile file;
+            file.object = data.object;
+            file.symmetry_deg = data.symmetry_deg;
+            file.features = setup.features;
+            file.frames = setup.frames;
+            file.trained_on_file = path;
+            file.trained_on_grasps = static_cast<int>(grasps.size());
+            file.model = loc::fit_model(method, grasps, setup.params, setup.seed);
+            io::write_localization_model(out_path, file);
+            int observations = 0;
+            for (const auto& g : grasps) observations += static_cast<int>(g.observations.size());
+            Json out;
+            out["model"] = out_path;
+            out["method"] = loc::method_name(method);
+            out["object"] = data.object;
+            out["grasps"] = grasps.size();
+            out["observations"] = observations;
+            if (const auto* v = std::get_if<loc::VotingModel>(&file.model)) out["model_entries"] = v->size();
+            if (const auto* i = std::get_if<loc::IcpModel>(&file.model)) out["model_points"] = i->size();
+            if (const auto* p = std::get_if<loc::PhorModel>(&file.model)) {
+              out["primitive_features"] = p->primitive_count();
+              out["nodes"] = p->nodes.size();
+            }
+            out["setup"] = setup_json(setup);
+            print_result(out, args.has("--json"));
+            return 0;
+          }};
+}
+
+// ------------------------------------------------------------------ localize infer
+
+Command infer_command() {
+  CommandSpec spec{
+      "localize infer",
+      "estimate the in-hand pose of every grasp of a dataset with a saved model",
+      "Each grasp is localized on its own, with the model's feature settings. Where the file has\n"
+      "true poses, errors are printed too (angle modulo the model's object symmetry).",
+      {{"--model", "MODEL", "model file from `localize fit`"},
+       {"--data", "FILE", "grasp dataset (true poses optional)"},
+       kModesOption,
+       {"--seed", "N", "seed of PHOR's sampling (default 0)"},
+       kJsonOption}};
+  return {spec, [](const Args& args) {
+            const std::string model_path = args.text("--model");
+            const std::string path = args.text("--data");
+            const int max_modes = modes_arg(args);
+            const io::LocalizationModelFile file = io::read_localization_model(model_path);
+            const io::GraspDataset data = io::read_grasp_dataset(path);
+            if (data.object != file.object) {
+              throw InputError(path + ": the grasps are of '" + data.object + "' but " + model_path +
+                               " was fit on '" + file.object + "'");
+            }
+            tasks::LocalizationSetup setup;
+            setup.features = file.features;
+            setup.frames = file.frames;
+            const Rng seeds(args.seed());
+            const double symmetry = deg_to_rad(file.symmetry_deg);
+            Json estimates = Json::array();
+            double sum_pos = 0.0, sum_ang = 0.0;
+            int with_truth = 0, failed = 0;
+            for (std::size_t k = 0; k < data.grasps.size(); ++k) {
+              const auto& g = data.grasps[k];
+              const auto est = loc::infer_pose(file.model, {{tasks::grasp_observations(g, setup), Se2::identity()}},
+                                               seeds.split(k).next_u64());
+              if (!est.valid) ++failed;
+              Json j;
+              j["index"] = g.index;
+              const Json e = estimate_json(est, max_modes);
+              for (const auto& [key, value] : e.items()) j[key] = value;
+              if (g.true_pose) {
+                const Se2 truth = tasks::pose_from_in_hand(*g.true_pose);
+                const auto err = loc::pose_error(est.valid ? est.pose : Se2::identity(), truth, symmetry);
+                j["true_pose"] = pose_cm_deg(truth);
+                j["position_error_cm"] = err.position_m * kCmPerM;
+                j["angle_error_deg"] = rad_to_deg(err.angle_rad);
+                sum_pos += err.position_m * kCmPerM;
+                sum_ang += rad_to_deg(err.angle_rad);
+                ++with_truth;
+              }
+              estimates.push_back(std::move(j));
+            }
+            Json out;
+            out["model"] = model_path;
+            out["method"] = loc::method_name(loc::model_method(file.model));
+            out["object"] = file.object;
+            out["data"] = path;
+            out["grasps"] = data.grasps.size();
+            out["failed"] = failed;
+            out["with_true_pose"] = with_truth;
+            if (with_truth > 0) {
+              out["mean_position_error_cm"] = sum_pos / with_truth;
+              out["mean_angle_error_deg"] = sum_ang / with_truth;
+            }
+            out["estimates"] = std::move(estimates);
+            print_result(out, args.has("--json"));
+            return 0;
+          }};
+}
+
+// ------------------------------------------------------------------ localize synth
+
+Command synth_command() {
+  std::string tools;
+  for (const auto& n : loc::synthetic_tool_names()) tools += (tools.empty() ? "" : "|") + n;
+  CommandSpec spec{
+      "localize synth",
+      "write a grasp dataset of synthetic tactile images (no physics) to try the localization",
+      "Each grasp puts the tool at a random in-hand pose (its grip point within 2 cm of the hand\n"
+      "origin, a random angle) and samples a parabolic pressure profile at the cells of the\n"
+      "thesis's two pads, with Gaussian noise and per-cell gain errors. Tools: tapered-handle\n"
+      "(no symmetry), knob-handle, handle (uniform: 180-degree ambiguities), tape (symmetric).",
+      {{"--tool", tools, "synthetic tool"},
+       {"--count", "N", "number of grasps, 1 .. 100000"},
+       {"--out", "FILE", "dataset file to write (JSON Lines)"},
+       {"--noise-kpa", "S", "additive pressure noise (standard deviation), 0 .. 100 (default 0.5)"},
+       {"--gain-sd", "G", "relative per-cell gain error, 0 .. 1 (default 0.05)"},
+       {"--seed", "N", "seed of the poses and the noise (default 0)"},
+       kJsonOption}};
+  return {spec, [](const Args& args) {
+            const loc::SyntheticTool tool = loc::synthetic_tool(args.choice("--tool", loc::synthetic_tool_names()));
+            const int count = static_cast<int>(args.integer("--count", 1, 100000));
+            const std::string out_path = args.text("--out");
+            loc::SyntheticNoise noise;
+            noise.pressure_sd_kpa = args.number_or("--noise-kpa", 0.5, 0.0, 100.0);
+            noise.gain_sd = args.number_or("--gain-sd", 0.05, 0.0, 1.0);
+            const std::uint64_t seed = args.seed();
+            io::GraspDataset d;
+            d.object = tool.name;
+            d.symmetry_deg = tool.symmetry_deg;
+            d.layout = SensorLayout::thesis_default();
+            d.grip_force_n = 0.0;
+            d.seed = seed;
+            d.source = "synthetic";
+            d.notes = "synthetic images (algorithms/localization/synthetic.hpp), no physics; grip_force_n is not modelled";
+            d.info = {{"noise_kpa", noise.pressure_sd_kpa}, {"gain_sd", noise.gain_sd}};
+            const Rng root(seed);
+            for (int i = 0; i < count; ++i) {
+              Rng rng = root.split(static_cast<std::uint64_t>(i));
+              const Se2 pose = loc::random_grasp_pose(tool, rng);
+              io::GraspRecord g;
+              g.index = i;
+              g.true_pose = tasks::in_hand_from_pose(pose);
+              g.frames.push_back({0.0, loc::synthetic_image(tool, pose, d.layout, noise, rng)});
+              d.grasps.push_back(std::move(g));
+            }
+            io::write_grasp_dataset(out_path, d);
+            Json out;
+            out["out"] = out_path;
+            out["tool"] = tool.name;
+            out["grasps"] = count;
+            out["symmetry_deg"] = tool.symmetry_deg;
+            out["seed"] = seed;
+            print_result(out, args.has("--json"));
+            return 0;
+          }};
+}
+
+}  // namespace
+
+Command localize_command() { return evaluate_command(); }
+Command localize_fit_command() { return fit_command(); }
+Command localize_infer_command() { return infer_command(); }
+Command localize_synth_command() { return synth_command(); }
+
+}  // namespace tactus::cli
