@@ -16,6 +16,10 @@ const std::vector<Command>& all_commands() {
       dmp_rollout_command(),
       reps_update_command(),
       reps_sample_command(),
+      localize_command(),
+      localize_fit_command(),
+      localize_infer_command(),
+      localize_synth_command(),
 #ifdef TACTUS_HAVE_RENDER
       render_command(),
 #endif

@@ -16,6 +16,10 @@ Command dmp_fit_command();      // cmd_dmp.cpp: DMP from demonstration CSVs
 Command dmp_rollout_command();  // cmd_dmp.cpp: run a saved DMP into a CSV
 Command reps_update_command();  // cmd_reps.cpp: one episodic REPS update
 Command reps_sample_command();  // cmd_reps.cpp: draw episode parameters from a policy
+Command localize_command();         // cmd_localize.cpp: cross-validate in-hand localization
+Command localize_fit_command();     // cmd_localize.cpp: fit and save a localization model
+Command localize_infer_command();   // cmd_localize.cpp: apply a saved model to grasps
+Command localize_synth_command();   // cmd_localize.cpp: synthetic grasp dataset
 #ifdef TACTUS_HAVE_RENDER
 Command render_command();  // cmd_render.cpp: needs the renderer (built with the app)
 #endif
