@@ -41,8 +41,8 @@ void check_inputs(const Eigen::MatrixXd& samples, const Eigen::VectorXd& rewards
   }
   if (!(o.kl_tolerance > 0.0 && o.kl_tolerance < 1.0)) throw InputError("REPS: kl_tolerance must lie in (0, 1)");
   if (rewards.size() < 2) {
-    throw InputError("REPS: " + std::to_string(rewards.size()) +
-                     " samples; an update needs at least 2 (a covariance cannot be estimated from one)");
+    throw InputError("REPS: " + std::to_string(rewards.size()) + (rewards.size() == 1 ? " sample" : " samples") +
+                     "; an update needs at least 2 (a covariance cannot be estimated from one)");
   }
   if (samples.rows() != rewards.size()) {
     throw InputError("REPS: " + std::to_string(samples.rows()) + " parameter rows for " +
