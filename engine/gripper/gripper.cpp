@@ -94,7 +94,7 @@ Gripper::Gripper(btDiscreteDynamicsWorld& dynamics, std::vector<std::unique_ptr<
     j->body->setContactStiffnessAndDamping(params_.foam_stiffness_n_per_m, params_.foam_damping_ns_per_m);
   }
 
-  const double reach = 0.004;  // pads may press a few mm into each other's foam
+  const double reach = params_.foam_thickness_m;  // pads pressed together compress both foams
   for (int i = 0; i < 2; ++i) {
     const Eigen::Isometry3d a_in_hand = jaw_frame_in_hand_rest_[i] * slide_axis_frame();
     const Eigen::Isometry3d frame_a = palm_->frame_in_com * palm_frame_in_hand_.inverse() * a_in_hand;

@@ -22,7 +22,7 @@ struct GripperParams {
   double pad_size_y_m = 0.16;
   double foam_thickness_m = 0.005;
   Eigen::Vector2d pad_shift_m{0.010, 0.0};   // pad 1 centre minus pad 0 centre, hand plane
-  double foam_stiffness_n_per_m = 4000.0;    // per Bullet contact point
+  double foam_stiffness_n_per_m = 1500.0;    // per Bullet contact point
   double foam_damping_ns_per_m = 30.0;
   double pad_friction = 1.0;
   double backing_thickness_m = 0.008;

@@ -7,7 +7,9 @@
 namespace tactus::sensors {
 
 PiezoElectronics::PiezoElectronics(const PiezoParams& params)
-    : p_(params), max_count_((1 << params.adc_bits) - 1) {}
+    : p_(params), max_count_((1 << params.adc_bits) - 1) {
+  saturation_count_ = static_cast<int>(std::lround(counts_from_conductance(1.0 / resistance_ohm(p_.saturation_kpa))));
+}
 
 double PiezoElectronics::resistance_ohm(double pressure_kpa) const {
   const double excess = pressure_kpa - p_.c_kpa;
@@ -28,6 +30,7 @@ double PiezoElectronics::counts_from_conductance(double g) const {
 
 double PiezoElectronics::reported_pressure_kpa(int counts) const {
   if (counts <= 0) return 0.0;
+  if (counts >= saturation_count_) return p_.saturation_kpa;
   const double ratio = std::min(static_cast<double>(counts), max_count_ - 0.5) / max_count_;
   const double r = p_.pulldown_ohm * (1.0 - ratio) / ratio;  // R = (Vcc - Vout) / (Vout / R_pd)
   const double kpa = pressure_from_resistance_kpa(r);

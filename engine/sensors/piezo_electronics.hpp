@@ -32,6 +32,7 @@ class PiezoElectronics {
  private:
   PiezoParams p_;
   int max_count_;
+  int saturation_count_;  // counts at and above this read as saturation
 };
 
 }  // namespace tactus::sensors

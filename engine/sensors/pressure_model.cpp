@@ -51,6 +51,11 @@ PressureModel::PressureModel(const world::World& world, const TactileSensorParam
     st.penetration = Eigen::MatrixXd::Zero(st.ny, st.nx);
     st.spread = Eigen::MatrixXd::Zero(st.ny, st.nx);
     st.scratch = Eigen::MatrixXd::Zero(st.ny, st.nx);
+    // Samples whose centres lie on the physical foam; the rest of the field stays empty.
+    st.foam_i0 = std::max(0, static_cast<int>(std::ceil((-pad_half_size_m_.x() - st.x0) / st.dx - 1e-9)));
+    st.foam_i1 = std::min(st.nx - 1, static_cast<int>(std::floor((pad_half_size_m_.x() - st.x0) / st.dx + 1e-9)));
+    st.foam_j0 = std::max(0, static_cast<int>(std::ceil((-pad_half_size_m_.y() - st.y0) / st.dy - 1e-9)));
+    st.foam_j1 = std::min(st.ny - 1, static_cast<int>(std::floor((pad_half_size_m_.y() - st.y0) / st.dy + 1e-9)));
     st.kernel_x = gaussian_kernel(params_.spread_m / st.dx);
     st.kernel_y = gaussian_kernel(params_.spread_m / st.dy);
   }
@@ -73,10 +78,10 @@ void PressureModel::penetration_from_body(int pad, const world::SimBody& body, c
     const double r = part.bounding_radius;
     // The part must reach into the foam layer (between backing and surface).
     if (inward * c.z() - r > 0.0 || inward * c.z() + r < -h) continue;
-    const int i0 = std::max(0, static_cast<int>(std::floor((c.x() - r - st.x0) / st.dx)));
-    const int i1 = std::min(st.nx - 1, static_cast<int>(std::ceil((c.x() + r - st.x0) / st.dx)));
-    const int j0 = std::max(0, static_cast<int>(std::floor((c.y() - r - st.y0) / st.dy)));
-    const int j1 = std::min(st.ny - 1, static_cast<int>(std::ceil((c.y() + r - st.y0) / st.dy)));
+    const int i0 = std::max(st.foam_i0, static_cast<int>(std::floor((c.x() - r - st.x0) / st.dx)));
+    const int i1 = std::min(st.foam_i1, static_cast<int>(std::ceil((c.x() + r - st.x0) / st.dx)));
+    const int j0 = std::max(st.foam_j0, static_cast<int>(std::floor((c.y() - r - st.y0) / st.dy)));
+    const int j1 = std::min(st.foam_j1, static_cast<int>(std::ceil((c.y() + r - st.y0) / st.dy)));
     if (i0 > i1 || j0 > j1) continue;
     const Eigen::Isometry3d pad_in_part = part_in_pad.inverse();
     const Eigen::Vector3d d = pad_in_part.linear() * n;
@@ -97,23 +102,42 @@ void PressureModel::penetration_from_body(int pad, const world::SimBody& body, c
   }
 }
 
+namespace {
+
+// Index reflected into [lo, hi] (the foam's samples), so spreading conserves the load.
+int reflect(int i, int lo, int hi) {
+  while (i < lo || i > hi) {
+    if (i < lo) i = 2 * lo - i - 1;
+    if (i > hi) i = 2 * hi - i + 1;
+  }
+  return i;
+}
+
+}  // namespace
+
 void PressureModel::spread_field(PadState& st) {
-  // Separable Gaussian with zero padding: rows first into scratch, then columns into spread.
+  // Separable Gaussian over the foam's samples, reflected at its edges: rows into scratch, then
+  // columns into spread. Samples off the foam stay zero.
+  st.scratch.setZero();
+  st.spread.setZero();
+  if (st.foam_i0 > st.foam_i1 || st.foam_j0 > st.foam_j1) return;
   const int rx = static_cast<int>(st.kernel_x.size() / 2);
   const int ry = static_cast<int>(st.kernel_y.size() / 2);
-  for (int j = 0; j < st.ny; ++j) {
-    for (int i = 0; i < st.nx; ++i) {
+  for (int j = st.foam_j0; j <= st.foam_j1; ++j) {
+    for (int i = st.foam_i0; i <= st.foam_i1; ++i) {
       double acc = 0;
-      const int k0 = std::max(-rx, -i), k1 = std::min(rx, st.nx - 1 - i);
-      for (int k = k0; k <= k1; ++k) acc += st.kernel_x[static_cast<std::size_t>(k + rx)] * st.penetration(j, i + k);
+      for (int k = -rx; k <= rx; ++k) {
+        acc += st.kernel_x[static_cast<std::size_t>(k + rx)] * st.penetration(j, reflect(i + k, st.foam_i0, st.foam_i1));
+      }
       st.scratch(j, i) = acc;
     }
   }
-  for (int j = 0; j < st.ny; ++j) {
-    const int k0 = std::max(-ry, -j), k1 = std::min(ry, st.ny - 1 - j);
-    for (int i = 0; i < st.nx; ++i) {
+  for (int j = st.foam_j0; j <= st.foam_j1; ++j) {
+    for (int i = st.foam_i0; i <= st.foam_i1; ++i) {
       double acc = 0;
-      for (int k = k0; k <= k1; ++k) acc += st.kernel_y[static_cast<std::size_t>(k + ry)] * st.scratch(j + k, i);
+      for (int k = -ry; k <= ry; ++k) {
+        acc += st.kernel_y[static_cast<std::size_t>(k + ry)] * st.scratch(reflect(j + k, st.foam_j0, st.foam_j1), i);
+      }
       st.spread(j, i) = acc;
     }
   }

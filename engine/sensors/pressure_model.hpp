@@ -4,7 +4,8 @@
 //      5 mm foam finds how deep any touching body reaches into the undeformed foam layer,
 //      delta = h - t_hit (0 when nothing is in the foam, h when it reaches the backing);
 //   2. elastic foundation: local pressure proportional to delta, spread laterally by a Gaussian of
-//      standard deviation `spread_m` (the stretched fabric and foam carry load sideways);
+//      standard deviation `spread_m` (the stretched fabric and foam carry load sideways), reflected
+//      at the foam's edges so no load leaves the foam;
 //   3. per-cell average of the spread field;
 //   4. scale so that sum(pressure * cell area) over the field equals the normal force the contact
 //      solver applies to that pad's foam (contact points on the foam only).
@@ -43,6 +44,7 @@ class PressureModel {
     double dx = 0, dy = 0;            // sample spacing
     double x0 = 0, y0 = 0;            // pad-frame coordinates of sample (0, 0)
     double cell_area = 0;
+    int foam_i0 = 0, foam_i1 = -1, foam_j0 = 0, foam_j1 = -1;  // samples that lie on the foam
     Eigen::MatrixXd penetration;      // ny x nx
     Eigen::MatrixXd spread;           // ny x nx
     Eigen::MatrixXd scratch;          // ny x nx

@@ -4,17 +4,6 @@
 
 namespace tactus::tasks {
 
-scene::SceneSpec grasp_scene(const scene::ObjectModel& object, double grip_force_n) {
-  scene::SceneSpec spec = scene::load_scene("grasp");
-  spec.objects.clear();
-  scene::ObjectPlacement placement;
-  placement.model = object;
-  placement.in_hand = scene::InHandPose{};
-  spec.objects.push_back(placement);
-  spec.gripper.grip_force_n = grip_force_n;
-  return spec;
-}
-
 int contact_points_between(world::World& world, const world::SimBody& a, const world::SimBody& b) {
   btDispatcher* dispatcher = world.dynamics().getDispatcher();
   int count = 0;
@@ -31,13 +20,17 @@ int contact_points_between(world::World& world, const world::SimBody& a, const w
 }
 
 GraspSession perform_grasp(const GraspRequest& request, std::uint64_t seed) {
-  return perform_grasp(request, seed, scene::load_scene("grasp").tactile);
+  return perform_grasp(scene::load_scene("grasp"), request, seed);
 }
 
-GraspSession perform_grasp(const GraspRequest& request, std::uint64_t seed, const sensors::TactileSensorParams& tactile) {
-  scene::SceneSpec spec = grasp_scene(request.object, request.grip_force_n);
-  spec.objects.front().in_hand = request.pose;
-  spec.tactile = tactile;
+GraspSession perform_grasp(const scene::SceneSpec& base, const GraspRequest& request, std::uint64_t seed) {
+  scene::SceneSpec spec = base;
+  spec.objects.clear();
+  scene::ObjectPlacement placement;
+  placement.model = request.object;
+  placement.in_hand = request.pose;
+  spec.objects.push_back(placement);
+  spec.gripper.grip_force_n = request.grip_force_n;
   world::WorldOptions options;
   options.preload_settle_s = request.settle_s;
   GraspSession session;

@@ -24,8 +24,6 @@ struct GraspOutcome {
   int contact_count = 0;         // contact points between the object and the pads
 };
 
-// The scene of grasp experiments ("grasp" in assets/scenes) with `object` as its only object.
-scene::SceneSpec grasp_scene(const scene::ObjectModel& object, double grip_force_n);
 
 // A performed grasp: its world (left in the settled state), the sensor attached to it, the
 // outcome and the first full tactile frame read after settling.
@@ -36,9 +34,10 @@ struct GraspSession {
   sensors::TactileFrame frame;
 };
 
-// Performs the grasp in the "grasp" scene; `tactile` configures the sensor (default: that scene's).
+// Performs the grasp in `base` (its objects replaced by the requested one; its gripper, table and
+// [tactile] settings kept), by default the "grasp" scene.
 GraspSession perform_grasp(const GraspRequest& request, std::uint64_t seed);
-GraspSession perform_grasp(const GraspRequest& request, std::uint64_t seed, const sensors::TactileSensorParams& tactile);
+GraspSession perform_grasp(const scene::SceneSpec& base, const GraspRequest& request, std::uint64_t seed);
 
 // Contact points (penetrating or touching) between two bodies in the current step.
 int contact_points_between(world::World& world, const world::SimBody& a, const world::SimBody& b);

@@ -1,5 +1,7 @@
 #include "engine/world/sim_body.hpp"
 
+#include <LinearMath/btGeometryUtil.h>
+
 #include <stdexcept>
 
 #include "engine/world/bullet_util.hpp"
@@ -33,8 +35,16 @@ std::unique_ptr<btCollisionShape> make_child(const ObjectPart& p) {
       s = std::make_unique<btCapsuleShapeX>(p.radius_m, p.length_m);
       break;
     case PartShape::kHull: {
+      // Bullet inflates a hull by its margin; shrink the faces by the margin first so the
+      // collision surface stays where the file puts it.
+      btAlignedObjectArray<btVector3> points, planes, shrunk;
+      for (const auto& q : p.hull_points_m) points.push_back(to_bt(q));
+      btGeometryUtil::getPlaneEquationsFromVertices(points, planes);
+      for (int i = 0; i < planes.size(); ++i) planes[i][3] += kCollisionMargin;
+      btGeometryUtil::getVerticesFromPlaneEquations(planes, shrunk);
       auto hull = std::make_unique<btConvexHullShape>();
-      for (const auto& q : p.hull_points_m) hull->addPoint(to_bt(q), false);
+      const auto& use = shrunk.size() >= 4 ? shrunk : points;
+      for (int i = 0; i < use.size(); ++i) hull->addPoint(use[i], false);
       hull->recalcLocalAabb();
       hull->optimizeConvexHull();
       s = std::move(hull);
