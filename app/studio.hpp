@@ -28,7 +28,7 @@ struct StudioOptions {
 
 struct ViewSettings {
   bool tint_pads = true;
-  double tint_max_kpa = 60.0;  // heat maps and 3D tint share the scale
+  double tint_max_kpa = 20.0;  // heat maps and 3D tint share the scale
   bool auto_scale = false;     // scale top = the largest pressure of the current frame (>= 5 kPa)
   bool shadows = true;
   bool grid = true;

@@ -40,6 +40,7 @@ Command render_command() {
        {"--no-tint", "", "do not colour the pads' cells by the tactile sensor's pressure"},
        {"--tint-max", "KPA", "pressure at the top of the pad colour scale, 1 .. 1000 (default 60)"},
        {"--no-grid", "", "do not draw the floor and table grids"},
+       {"--repeat", "N", "draw N times and report the mean draw time (for measuring), 1 .. 10000 (default 1)"},
        {"--seed", "N", "seed of every random choice (default 0)"},
        {"--json", "", "print one JSON object"}}};
   return {spec, [](const Args& args) {
@@ -71,8 +72,11 @@ Command render_command() {
             const auto t0 = std::chrono::steady_clock::now();
             render::OffscreenRenderer renderer;
             const auto t1 = std::chrono::steady_clock::now();
-            const cv::Mat image = renderer.render(world, camera, width, height, options, &frame, samples);
+            const auto repeat = args.integer_or("--repeat", 1, 1, 10000);
+            cv::Mat image = renderer.render(world, camera, width, height, options, &frame, samples);
             const auto t2 = std::chrono::steady_clock::now();
+            for (long long i = 1; i < repeat; ++i) image = renderer.render(world, camera, width, height, options, &frame, samples);
+            const auto t3 = std::chrono::steady_clock::now();
             render::write_png(out_path, image);
             Json out;
             out["out"] = out_path;
@@ -83,7 +87,8 @@ Command render_command() {
             out["max_pressure_kpa"] = frame.pressure.pressure_kpa.size() ? frame.pressure.pressure_kpa.maxCoeff() : 0.0;
             out["renderer"] = renderer.gl_renderer();
             out["context_s"] = std::chrono::duration<double>(t1 - t0).count();
-            out["draw_s"] = std::chrono::duration<double>(t2 - t1).count();
+            out["first_draw_s"] = std::chrono::duration<double>(t2 - t1).count();
+            if (repeat > 1) out["mean_draw_s"] = std::chrono::duration<double>(t3 - t2).count() / static_cast<double>(repeat - 1);
             out["camera"] = {{"target_m", {camera.target.x(), camera.target.y(), camera.target.z()}},
                              {"yaw_deg", camera.yaw_deg},
                              {"pitch_deg", camera.pitch_deg},

@@ -14,48 +14,51 @@ namespace tactus::render {
 
 namespace {
 
+// Lighting per vertex (Gouraud), fog per fragment: llvmpipe shades every pixel on the CPU, so the
+// fragment shader is kept to a few instructions. Flat faces have their own vertices, so boxes and
+// hulls still get one colour per face.
 const char* kLitVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_model;
 uniform mat4 u_view_proj;
 uniform mat3 u_normal_matrix;
+uniform vec3 u_color;
+uniform int u_unlit;
+uniform vec3 u_eye;
+uniform vec3 u_light;
 out vec3 v_pos;
-out vec3 v_normal;
+out vec3 v_color;
 void main() {
   vec4 w = u_model * vec4(a_pos, 1.0);
   v_pos = w.xyz;
-  v_normal = u_normal_matrix * a_normal;
+  vec3 c = u_color;
+  if (u_unlit == 0) {
+    vec3 n = normalize(u_normal_matrix * a_normal);
+    vec3 v = normalize(u_eye - w.xyz);
+    float diffuse = max(dot(n, u_light), 0.0);
+    float fill = max(dot(n, v), 0.0);
+    float hemi = 0.5 + 0.5 * n.z;
+    vec3 h = normalize(u_light + v);
+    float spec = pow(max(dot(n, h), 0.0), 24.0);
+    c = u_color * (0.20 + 0.16 * hemi + 0.60 * diffuse + 0.16 * fill) + vec3(0.10 * spec);
+  }
+  v_color = c;
   gl_Position = u_view_proj * w;
 }
 )";
 
 const char* kLitFragment = R"(#version 330 core
 in vec3 v_pos;
-in vec3 v_normal;
-uniform vec3 u_color;
+in vec3 v_color;
 uniform float u_alpha;
-uniform int u_unlit;
 uniform vec3 u_eye;
-uniform vec3 u_light;
 uniform vec3 u_fog_color;
 uniform vec2 u_fog;
 out vec4 o_color;
 void main() {
-  vec3 c = u_color;
-  if (u_unlit == 0) {
-    vec3 n = normalize(v_normal);
-    if (!gl_FrontFacing) n = -n;
-    vec3 v = normalize(u_eye - v_pos);
-    float diffuse = max(dot(n, u_light), 0.0);
-    float fill = max(dot(n, v), 0.0);
-    float hemi = 0.5 + 0.5 * n.z;
-    vec3 h = normalize(u_light + v);
-    float spec = pow(max(dot(n, h), 0.0), 40.0);
-    c = u_color * (0.20 + 0.16 * hemi + 0.60 * diffuse + 0.16 * fill) + vec3(0.16 * spec);
-  }
   float f = clamp((length(u_eye - v_pos) - u_fog.x) / (u_fog.y - u_fog.x), 0.0, 1.0);
-  o_color = vec4(mix(c, u_fog_color, f), u_alpha);
+  o_color = vec4(mix(v_color, u_fog_color, f), u_alpha);
 }
 )";
 
@@ -160,6 +163,7 @@ struct SceneRenderer::Impl {
   MeshCache cpu_meshes;
   std::unordered_map<std::string, GpuMesh> gpu_meshes;
   std::vector<ColorVertex> lines, quads;  // reused every frame
+  std::vector<const world::SimBody*> order;
   RenderStats stats;
   Eigen::Vector3d light = Eigen::Vector3d(0.30, -0.45, 1.0).normalized();
 
@@ -371,14 +375,26 @@ void SceneRenderer::draw(const world::World& world, const OrbitCamera& camera, c
   glUniform2f(r.lit_fog, fog.x(), fog.y());
   glUniform1i(r.lit_unlit, 0);
 
-  // Bodies. The table, elevation and ramp mark the stencil as shadow receivers.
-  for (const auto& body : world.bodies()) {
+  // Bodies, nearest and smallest first so that the depth test rejects the hidden parts of the
+  // table and floor early; the table, elevation and ramp mark the stencil as shadow receivers.
+  std::vector<const world::SimBody*>& order = r.order;
+  order.clear();
+  for (const auto& b : world.bodies()) {
+    if (b->kind != world::BodyKind::kStatic) order.push_back(b.get());
+  }
+  for (const auto& b : world.bodies()) {
+    if (b->kind == world::BodyKind::kStatic && b->name != "floor") order.push_back(b.get());
+  }
+  for (const auto& b : world.bodies()) {
+    if (b->kind == world::BodyKind::kStatic && b->name == "floor") order.push_back(b.get());
+  }
+  for (const world::SimBody* body : order) {
     const bool receiver = body->kind == world::BodyKind::kStatic && body->name != "floor";
     glStencilFunc(GL_ALWAYS, receiver ? 1 : 0, 0xFF);
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     const bool gripper_part = body->kind == world::BodyKind::kPalm || body->kind == world::BodyKind::kJaw;
     float lift = 0.0f;
-    if (body.get() == options.highlight) lift = 0.22f;
+    if (body == options.highlight) lift = 0.22f;
     if (options.dragging && gripper_part) lift = 0.30f;
     const Eigen::Isometry3d frame_pose = body->frame_pose();
     for (const auto& part : body->parts) {

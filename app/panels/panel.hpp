@@ -1,0 +1,32 @@
+#pragma once
+// A panel of the studio window. Each panel is one file in app/panels/, draws the state of the
+// Studio with ImGui and posts intents; it owns no model state. Later panels (recording, learning,
+// localization) are added by writing one more Panel and listing it in app/ui.cpp.
+#include <memory>
+#include <string>
+
+namespace tactus::app {
+
+class Studio;
+class FrameTimer;
+
+struct PanelContext {
+  Studio& studio;
+  const FrameTimer& timer;
+};
+
+class Panel {
+ public:
+  virtual ~Panel() = default;
+  [[nodiscard]] virtual const char* title() const = 0;
+  virtual void draw(PanelContext& ctx) = 0;
+  [[nodiscard]] virtual bool open_by_default() const { return true; }
+};
+
+std::unique_ptr<Panel> make_simulation_panel();
+std::unique_ptr<Panel> make_gripper_panel();
+std::unique_ptr<Panel> make_tactile_panel();
+// A greyed-out panel saying what will come and from which issue.
+std::unique_ptr<Panel> make_placeholder_panel(std::string title, std::string note);
+
+}  // namespace tactus::app
