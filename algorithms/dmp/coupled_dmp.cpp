@@ -85,10 +85,11 @@ void CoupledDmp::step(const Eigen::Ref<const Eigen::VectorXd>& sensed, CoupledDm
     throw InputError("coupled DMP: the state was not made by start() of this DMP");
   }
 
-  motion_.basis().normalized_activations(s.z, phi_);
-  motion_.forcing(s.z, phi_, motion_forcing_);
-  sensory_.forcing(s.z, phi_, sensory_forcing_);
-  gains_.noalias() = feedback_.matrix().transpose() * phi_;
+  const ActiveKernels active = motion_.basis().normalized_activations(s.z, phi_);
+  motion_.forcing(s.z, phi_, active, motion_forcing_);
+  sensory_.forcing(s.z, phi_, active, sensory_forcing_);
+  gains_.noalias() = feedback_.matrix().middleRows(active.first, active.count).transpose() *
+                     phi_.segment(active.first, active.count);
   gains_ *= s.z;
   for (Eigen::Index d = 0; d < motion_.dims(); ++d) {
     double fb = 0.0;

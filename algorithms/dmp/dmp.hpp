@@ -53,10 +53,14 @@ class Dmp {
                                        double tau) const;
 
   // f(z) = sum_i psi_i(z) w_i z / sum_i psi_i(z) for every dimension, given the normalized
-  // activations phi = basis().normalized_activations(z). Real-time: allocates nothing.
-  void forcing(double z, const Eigen::VectorXd& phi, Eigen::VectorXd& f) const {
-    f.noalias() = weights_.transpose() * phi;
+  // activations phi = basis().normalized_activations(z) and the range of kernels it returned
+  // (entries of phi outside it are zero). Real-time: allocates nothing.
+  void forcing(double z, const Eigen::VectorXd& phi, ActiveKernels active, Eigen::VectorXd& f) const {
+    f.noalias() = weights_.middleRows(active.first, active.count).transpose() * phi.segment(active.first, active.count);
     f *= z;
+  }
+  void forcing(double z, const Eigen::VectorXd& phi, Eigen::VectorXd& f) const {
+    forcing(z, phi, ActiveKernels{0, kernels()}, f);
   }
 
  private:

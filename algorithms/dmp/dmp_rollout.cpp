@@ -44,8 +44,8 @@ DmpState DmpStepper::initial_state() const {
 }
 
 void DmpStepper::step(DmpState& s) {
-  dmp_.basis().normalized_activations(s.z, phi_);
-  dmp_.forcing(s.z, phi_, forcing_);
+  const ActiveKernels active = dmp_.basis().normalized_activations(s.z, phi_);
+  dmp_.forcing(s.z, phi_, active, forcing_);
   transformation_step(dmp_.gains(), execution_.tau, execution_.goal, execution_.amplitude, forcing_,
                       dt_s_, s.position, s.velocity, s.acceleration);
   s.z *= decay_;

@@ -55,21 +55,35 @@ KernelBasis::KernelBasis(Eigen::VectorXd centres, Eigen::VectorXd widths)
   }
 }
 
-void KernelBasis::normalized_activations(double z, Eigen::Ref<Eigen::VectorXd> out) const {
+ActiveKernels KernelBasis::normalized_activations(double z, Eigen::Ref<Eigen::VectorXd> out) const {
+  // Raw pointers: this runs every control step, and the indexed Eigen form costs twice the
+  // instructions here.
   const Eigen::Index m = centres_.size();
+  const double* c = centres_.data();
+  const double* h = widths_.data();
+  double* o = out.data();
   double a_min = INFINITY;
   for (Eigen::Index i = 0; i < m; ++i) {
-    const double d = z - centres_[i];
-    out[i] = widths_[i] * d * d;
-    a_min = out[i] < a_min ? out[i] : a_min;
+    const double d = z - c[i];
+    o[i] = h[i] * d * d;
+    a_min = o[i] < a_min ? o[i] : a_min;
   }
   double sum = 0.0;
+  Eigen::Index first = m, last = -1;
   for (Eigen::Index i = 0; i < m; ++i) {
-    const double e = out[i] - a_min;
-    out[i] = e > kNegligibleExponent ? 0.0 : std::exp(-e);
-    sum += out[i];
+    const double e = o[i] - a_min;
+    if (e > kNegligibleExponent) {
+      o[i] = 0.0;
+    } else {
+      o[i] = std::exp(-e);
+      sum += o[i];
+      first = i < first ? i : first;
+      last = i;
+    }
   }
-  out *= 1.0 / sum;  // sum >= 1: the nearest kernel contributes exp(0)
+  const double scale = 1.0 / sum;  // sum >= 1: the nearest kernel contributes exp(0)
+  for (Eigen::Index i = first; i <= last; ++i) o[i] *= scale;
+  return {first, last - first + 1};
 }
 
 }  // namespace tactus::dmp

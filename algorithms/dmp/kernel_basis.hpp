@@ -7,6 +7,12 @@
 
 namespace tactus::dmp {
 
+// The kernels whose normalized activation is not zero lie in first .. first + count - 1.
+struct ActiveKernels {
+  Eigen::Index first = 0;
+  Eigen::Index count = 0;
+};
+
 class KernelBasis {
  public:
   // Placement rule: the centres are the phases at m evenly spaced times over the movement,
@@ -28,9 +34,10 @@ class KernelBasis {
   // factor z). Evaluated as exp(-(a_i - a_min)) / sum exp(-(a_k - a_min)) with a_i = h_i (z-c_i)^2,
   // which equals the ratio exactly but cannot divide by zero or overflow for any z: the nearest
   // kernel always contributes 1 to the sum. Kernels more than 36 e-folds below the nearest one are
-  // set to 0 (they would change the result by less than 1e-15 relative).
+  // set to 0 (they would change the result by less than 1e-15 relative); the returned range
+  // covers every non-zero entry, so products with the weights may skip the rest.
   // Real-time: allocates nothing.
-  void normalized_activations(double z, Eigen::Ref<Eigen::VectorXd> out) const;
+  ActiveKernels normalized_activations(double z, Eigen::Ref<Eigen::VectorXd> out) const;
 
   friend bool operator==(const KernelBasis& a, const KernelBasis& b) {
     return a.centres_ == b.centres_ && a.widths_ == b.widths_;

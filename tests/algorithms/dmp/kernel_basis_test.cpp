@@ -74,6 +74,21 @@ TEST(KernelBasis, ActivationsStayFiniteWhereEveryKernelUnderflows) {
   EXPECT_GT(phi[49], 0.5);
 }
 
+TEST(KernelBasis, ActiveRangeCoversEveryNonZeroActivation) {
+  const auto b = KernelBasis::evenly_in_time(50, CanonicalSystem{});
+  Eigen::VectorXd phi(50);
+  for (double z : {1.0, 0.5, 0.2, 0.03, 0.01, 1e-5}) {
+    const ActiveKernels a = b.normalized_activations(z, phi);
+    ASSERT_GE(a.count, 1);
+    EXPECT_LT(a.count, 20) << "only kernels near z contribute, z=" << z;
+    EXPECT_GT(phi[a.first], 0.0);
+    EXPECT_GT(phi[a.first + a.count - 1], 0.0);
+    for (Eigen::Index i = 0; i < 50; ++i) {
+      if (i < a.first || i >= a.first + a.count) EXPECT_EQ(phi[i], 0.0) << "z=" << z << " i=" << i;
+    }
+  }
+}
+
 TEST(KernelBasis, RejectsBadParameters) {
   EXPECT_THROW(KernelBasis::evenly_in_time(0, CanonicalSystem{}), InputError);
   EXPECT_THROW(KernelBasis::evenly_in_time(5, CanonicalSystem{-1.0}), InputError);
