@@ -63,7 +63,10 @@ void ImageWarper::warp(const Eigen::Ref<const Eigen::VectorXd>& in, const Se2& m
                                 std::to_string(out.size()) + " cells for a layout of " +
                                 std::to_string(cells));
   }
+  // motion^-1 as a matrix once (not two trigonometric calls per cell).
   const Se2 inverse = motion.inverse();
+  const Eigen::Matrix2d rotation = inverse.rotation();
+  const Eigen::Vector2d translation = inverse.translation();
   int offset = 0;
   for (int p = 0; p < layout_->pad_count(); ++p) {
     const PadLayout& pad = layout_->pads[static_cast<std::size_t>(p)];
@@ -74,15 +77,15 @@ void ImageWarper::warp(const Eigen::Ref<const Eigen::VectorXd>& in, const Se2& m
       return (r >= 0 && r < pad.rows && c >= 0 && c < pad.cols) ? src[r * pad.cols + c] : 0.0;
     };
     for (int k = 0; k < pad.cells(); ++k) {
-      const Eigen::Vector2d source = inverse.apply(pad.cell_centers_m.col(k));
+      const Eigen::Vector2d source = rotation * pad.cell_centers_m.col(k) + translation;
       const Eigen::Vector2d g = grid.to_grid * (source - grid.origin_m);  // (column, row)
       double v = 0.0;
       // Beyond one cell outside the pad every neighbour is off the pad (also keeps the integer
       // conversion in range for far-away points).
       if (g.x() > -1.0 && g.x() < pad.cols && g.y() > -1.0 && g.y() < pad.rows) {
-        const double c0 = std::floor(g.x()), r0 = std::floor(g.y());
-        const double fc = g.x() - c0, fr = g.y() - r0;
-        const int c = static_cast<int>(c0), r = static_cast<int>(r0);
+        // floor by truncation of a positive number (g > -1): no libm call on baseline x86-64.
+        const int c = static_cast<int>(g.x() + 1.0) - 1, r = static_cast<int>(g.y() + 1.0) - 1;
+        const double fc = g.x() - c, fr = g.y() - r;
         v = (1.0 - fr) * ((1.0 - fc) * value(r, c) + fc * value(r, c + 1)) +
             fr * ((1.0 - fc) * value(r + 1, c) + fc * value(r + 1, c + 1));
       }
