@@ -35,7 +35,7 @@ void read_physics(const TomlTable& t, SceneSpec& s) {
   t.allow_only({"rate_hz", "gravity_mps2", "solver_iterations"});
   s.physics.rate_hz = t.number_or("rate_hz", 1000.0, 100.0, 20000.0);
   s.physics.gravity_mps2 = t.number_or("gravity_mps2", 9.81, 0.0, 100.0);
-  s.physics.solver_iterations = static_cast<int>(t.integer_or("solver_iterations", 20, 1, 500));
+  s.physics.solver_iterations = static_cast<int>(t.integer_or("solver_iterations", 10, 1, 500));
 }
 
 void read_table(const TomlTable& t, TableSpec& table) {

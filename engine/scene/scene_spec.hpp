@@ -15,7 +15,7 @@ namespace tactus::scene {
 struct PhysicsSpec {
   double rate_hz = 1000.0;
   double gravity_mps2 = 9.81;
-  int solver_iterations = 20;
+  int solver_iterations = 10;
 };
 
 struct TableSpec {

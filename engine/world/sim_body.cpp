@@ -102,6 +102,10 @@ std::unique_ptr<SimBody> make_body(std::string name, BodyKind kind, std::vector<
   b->body->setWorldTransform(to_bt(com));
   b->body->setUserPointer(b.get());  // contact manifolds lead back to the SimBody
   if (dynamic) b->body->setActivationState(DISABLE_DEACTIVATION);
+  // Bullet solves contacts up to this far apart (speculatively, default: any distance); at 1 kHz
+  // nothing moves more than a fraction of a millimetre per step, so nearly-touching pairs (pads a
+  // hair apart, a tool above the table) need no solver rows.
+  b->body->setContactProcessingThreshold(kContactProcessingThreshold);
   return b;
 }
 

@@ -39,5 +39,6 @@ std::unique_ptr<SimBody> make_body(std::string name, BodyKind kind, std::vector<
                                    const Eigen::Isometry3d& frame_pose, double friction);
 
 inline constexpr double kCollisionMargin = 0.0005;
+inline constexpr double kContactProcessingThreshold = 0.0005;
 
 }  // namespace tactus::world

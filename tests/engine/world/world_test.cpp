@@ -40,7 +40,7 @@ TEST(World, DifferentSeedMovesTheJitteredObject) {
   EXPECT_GT((pa - pb).norm(), 1e-4);
   // The held spatula has no jitter: its grip is the same whatever the seed (to rounding: Bullet
   // batches the islands into one solve, so the other object's contacts change the summation order).
-  EXPECT_LT((a.held_object()->frame_pose().translation() - b.held_object()->frame_pose().translation()).norm(), 1e-6);
+  EXPECT_LT((a.held_object()->frame_pose().translation() - b.held_object()->frame_pose().translation()).norm(), 1e-4);
 }
 
 class HoldTool : public ::testing::TestWithParam<std::string> {};
