@@ -65,10 +65,12 @@ CoupledDmpState CoupledDmp::start(const DmpExecution& motion, const DmpExecution
   CoupledDmpState s;
   s.position = motion.start;
   s.velocity = motion.start_velocity;
+  if (s.velocity.size() == 0) s.velocity.setZero(motion_.dims());
   s.acceleration = Eigen::VectorXd::Zero(motion_.dims());
   s.feedback_forcing = Eigen::VectorXd::Zero(motion_.dims());
   s.desired_sensation = sensory.start;
   s.desired_sensation_rate = sensory.start_velocity;
+  if (s.desired_sensation_rate.size() == 0) s.desired_sensation_rate.setZero(sensory_.dims());
   s.desired_sensation_accel = Eigen::VectorXd::Zero(sensory_.dims());
   return s;
 }

@@ -14,7 +14,7 @@ namespace tactus::dmp {
 // How one execution of a DMP is parametrized.
 struct DmpExecution {
   Eigen::VectorXd start;           // x1 at t = 0
-  Eigen::VectorXd start_velocity;  // dx1/dt at t = 0 (zeros unless set)
+  Eigen::VectorXd start_velocity;  // dx1/dt at t = 0 (empty or zeros: at rest)
   Eigen::VectorXd goal;            // g
   Eigen::VectorXd amplitude;       // a, per dimension (see Dmp::execution)
   double tau = 1.0;                // 1/s; the movement lasts about 1/tau seconds (z(1/tau) = 0.01)

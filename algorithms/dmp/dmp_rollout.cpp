@@ -16,7 +16,7 @@ void check_execution(const DmpExecution& e, Eigen::Index dims, const char* what)
     if (!v.allFinite()) throw InputError(std::string(what) + " execution: " + field + " is not finite");
   };
   check(e.start, "start");
-  check(e.start_velocity, "start_velocity");
+  if (e.start_velocity.size() != 0) check(e.start_velocity, "start_velocity");  // empty: at rest
   check(e.goal, "goal");
   check(e.amplitude, "amplitude");
   if (!(e.tau > 0.0) || !std::isfinite(e.tau)) {
@@ -39,6 +39,7 @@ DmpState DmpStepper::initial_state() const {
   s.z = 1.0;
   s.position = execution_.start;
   s.velocity = execution_.start_velocity;
+  if (s.velocity.size() == 0) s.velocity.setZero(dmp_.dims());
   s.acceleration = Eigen::VectorXd::Zero(dmp_.dims());
   return s;
 }
