@@ -7,6 +7,7 @@ const std::vector<Command>& all_commands() {
       simulate_command(),
       grasp_command(),
       calibrate_command(),
+      teach_command(),
       bench_command(),
       similarity_command(),
       pca_command(),

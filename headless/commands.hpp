@@ -7,6 +7,7 @@ namespace tactus::cli {
 Command simulate_command();
 Command grasp_command();
 Command calibrate_command();
+Command teach_command();
 Command bench_command();
 Command similarity_command();  // cmd_similarity.cpp: tactile kernel similarity matrix
 Command pca_command();         // cmd_pca.cpp: PCA of tactile frames

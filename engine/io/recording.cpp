@@ -1,0 +1,228 @@
+#include "engine/io/recording.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+#include "algorithms/common/error.hpp"
+#include "engine/io/atomic_file.hpp"
+#include "engine/io/json_fields.hpp"
+#include "engine/io/layout_json.hpp"
+
+namespace tactus::io {
+
+namespace jf = json_fields;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+Json pose_json(const Eigen::Isometry3d& pose) {
+  const Eigen::Quaterniond q(pose.linear());
+  const Eigen::Vector3d p = pose.translation();
+  return {{"position_m", {p.x(), p.y(), p.z()}}, {"quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}}};
+}
+
+Eigen::Isometry3d pose_from_json(const Json& j, const std::string& where) {
+  jf::require_object(j, where);
+  const Eigen::VectorXd p = jf::vector(jf::member(j, "position_m", where), where + ".position_m", 3);
+  const Eigen::VectorXd q = jf::vector(jf::member(j, "quaternion_xyzw", where), where + ".quaternion_xyzw", 4);
+  const double n = q.norm();
+  if (n < 1e-9) throw InputError(where + ".quaternion_xyzw: zero quaternion");
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::Quaterniond(q[3] / n, q[0] / n, q[1] / n, q[2] / n).toRotationMatrix();
+  pose.translation() = p;
+  return pose;
+}
+
+Json header_json(const RecordingHeader& h) {
+  Json j;
+  j["format"] = kRecordingFormat;
+  j["version"] = kRecordingVersion;
+  j["task"] = h.task;
+  j["scene"] = h.scene;
+  j["source"] = h.source;
+  j["object"] = h.object;
+  j["seed"] = h.seed ? Json(*h.seed) : Json(nullptr);
+  j["physics_rate_hz"] = h.physics_rate_hz;
+  j["sensor_rate_hz"] = h.sensor_rate_hz;
+  j["units"] = {{"position", "m"}, {"in_hand", "cm, deg"}, {"pressure", "kPa"}, {"acceleration", "g"}, {"time", "s"}};
+  j["layout"] = layout_to_json(*h.layout);
+  Json info = Json::object();
+  for (const auto& [k, v] : h.info) info[k] = v;
+  j["info"] = info;
+  return j;
+}
+
+}  // namespace
+
+std::string format_recording_frame(const SensorLayout& layout, const RecordedFrame& f) {
+  const auto& s = f.sensors;
+  Json j;
+  j["t"] = s.t;
+  j["hand"] = pose_json(f.hand);
+  j["target"] = pose_json(f.target);
+  j["object_in_hand"] = f.object_in_hand
+                            ? Json{{"x_cm", f.object_in_hand->x_cm}, {"y_cm", f.object_in_hand->y_cm},
+                                   {"angle_deg", f.object_in_hand->angle_deg}}
+                            : Json(nullptr);
+  j["opening_m"] = s.opening_m;
+  j["accel_g"] = {{s.accel_g[0].x(), s.accel_g[0].y(), s.accel_g[0].z()}, {s.accel_g[1].x(), s.accel_g[1].y(), s.accel_g[1].z()}};
+  j["normal_force_n"] = {s.normal_force_n[0], s.normal_force_n[1]};
+  j["pressure_kpa"] = image_to_json(layout, s.pressure.pressure_kpa.data());
+  if (s.adc.size() == layout.total_cells()) j["adc"] = image_to_json(layout, s.adc.data());
+  return j.dump() + "\n";
+}
+
+RecordingWriter::RecordingWriter(const std::filesystem::path& path, const RecordingHeader& header,
+                                 std::chrono::milliseconds flush_interval)
+    : path_(path), layout_(header.layout), flush_interval_(flush_interval) {
+  if (!layout_) throw std::invalid_argument("recording header needs a sensor layout");
+  const auto dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(dir)) {
+    throw InputError("cannot record to '" + path.string() + "': directory '" + dir.string() + "' does not exist");
+  }
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError("cannot record to '" + path.string() + "': " + std::strerror(errno));
+  write_all(header_json(header).dump() + "\n");
+  last_flush_ = std::chrono::steady_clock::now();
+}
+
+RecordingWriter::~RecordingWriter() {
+  try {
+    close();
+  } catch (...) {
+    // A destructor must not throw; close() already reported through the normal path if used.
+  }
+}
+
+void RecordingWriter::write_all(const std::string& bytes) {
+  const char* p = bytes.data();
+  std::size_t left = bytes.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd_, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw InputError("cannot write recording '" + path_.string() + "': " + std::strerror(errno));
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+void RecordingWriter::append(const RecordedFrame& frame) {
+  if (fd_ < 0) throw std::logic_error("recording '" + path_.string() + "' is closed");
+  buffer_ += format_recording_frame(*layout_, frame);
+  ++frames_;
+  if (std::chrono::steady_clock::now() - last_flush_ >= flush_interval_ || buffer_.size() > (1u << 20)) flush();
+}
+
+void RecordingWriter::flush() {
+  if (fd_ < 0 || buffer_.empty()) return;
+  write_all(buffer_);
+  buffer_.clear();
+  last_flush_ = std::chrono::steady_clock::now();
+}
+
+void RecordingWriter::close() {
+  if (fd_ < 0) return;
+  flush();
+  ::fsync(fd_);
+  ::close(fd_);
+  fd_ = -1;
+}
+
+Recording parse_recording(const std::string& text, const std::string& source) {
+  Recording rec;
+  std::size_t pos = 0;
+  int line_no = 0;
+  bool have_header = false;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    const bool complete = end != std::string::npos;
+    if (!complete) end = text.size();
+    const std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = source + ":" + std::to_string(line_no);
+    Json j;
+    try {
+      j = Json::parse(line);
+    } catch (const nlohmann::json::parse_error& e) {
+      if (!complete && have_header) {  // cut off by a kill while writing: keep what came before
+        rec.truncated = true;
+        break;
+      }
+      throw InputError(where + ": not valid JSON: " + e.what());
+    }
+    if (!have_header) {
+      jf::require_format(j, kRecordingFormat, kRecordingVersion, where);
+      RecordingHeader& h = rec.header;
+      h.task = jf::text(jf::member(j, "task", where), where + ": field 'task'");
+      h.scene = jf::text(jf::member(j, "scene", where), where + ": field 'scene'");
+      h.source = jf::text(jf::member(j, "source", where), where + ": field 'source'");
+      h.object = jf::text(jf::member(j, "object", where), where + ": field 'object'");
+      const Json& seed = jf::member(j, "seed", where);
+      if (!seed.is_null()) h.seed = static_cast<std::uint64_t>(jf::integer(seed, 0, INT64_MAX, where + ": field 'seed'"));
+      h.physics_rate_hz = jf::finite_number(jf::member(j, "physics_rate_hz", where), where + ": field 'physics_rate_hz'");
+      h.sensor_rate_hz = jf::finite_number(jf::member(j, "sensor_rate_hz", where), where + ": field 'sensor_rate_hz'");
+      if (h.sensor_rate_hz <= 0 || h.physics_rate_hz <= 0) throw InputError(where + ": rates must be positive");
+      h.layout = layout_from_json(jf::member(j, "layout", where), where + ": field 'layout'");
+      if (j.contains("info")) {
+        for (const auto& [k, v] : j["info"].items()) h.info[k] = jf::finite_number(v, where + ": field 'info." + k + "'");
+      }
+      have_header = true;
+      continue;
+    }
+    const auto& layout = *rec.header.layout;
+    RecordedFrame f;
+    f.sensors.t = jf::finite_number(jf::member(j, "t", where), where + ": field 't'");
+    if (!rec.frames.empty() && f.sensors.t < rec.frames.back().sensors.t) {
+      throw InputError(where + ": field 't': time goes backwards (" + std::to_string(f.sensors.t) + " after " +
+                       std::to_string(rec.frames.back().sensors.t) + ")");
+    }
+    f.hand = pose_from_json(jf::member(j, "hand", where), where + ": field 'hand'");
+    f.target = pose_from_json(jf::member(j, "target", where), where + ": field 'target'");
+    const Json& oih = jf::member(j, "object_in_hand", where);
+    if (!oih.is_null()) {
+      const std::string at = where + ": field 'object_in_hand'";
+      f.object_in_hand = scene::InHandPose{jf::finite_number(jf::member(oih, "x_cm", at), at + ".x_cm"),
+                                           jf::finite_number(jf::member(oih, "y_cm", at), at + ".y_cm"),
+                                           jf::finite_number(jf::member(oih, "angle_deg", at), at + ".angle_deg")};
+    }
+    f.sensors.opening_m = jf::finite_number(jf::member(j, "opening_m", where), where + ": field 'opening_m'");
+    const Eigen::MatrixXd acc = jf::matrix(jf::member(j, "accel_g", where), where + ": field 'accel_g'", 2, 3);
+    f.sensors.accel_g = {Eigen::Vector3d(acc.row(0).transpose()), Eigen::Vector3d(acc.row(1).transpose())};
+    const Eigen::VectorXd fn = jf::vector(jf::member(j, "normal_force_n", where), where + ": field 'normal_force_n'", 2);
+    f.sensors.normal_force_n = {fn[0], fn[1]};
+    Eigen::VectorXd kpa;
+    image_from_json(jf::member(j, "pressure_kpa", where), layout, where + ": field 'pressure_kpa'", kpa);
+    f.sensors.pressure = TactileImage(rec.header.layout, kpa);
+    if (j.contains("adc")) {
+      Eigen::VectorXd adc;
+      image_from_json(j["adc"], layout, where + ": field 'adc'", adc);
+      f.sensors.adc = adc.cast<int>();
+    }
+    rec.frames.push_back(std::move(f));
+  }
+  if (!have_header) throw InputError(source + ": empty recording, expected a header line");
+  return rec;
+}
+
+Recording read_recording(const std::filesystem::path& path) { return parse_recording(read_file(path), path.string()); }
+
+std::vector<std::filesystem::path> recording_files(const std::filesystem::path& dir) {
+  if (!std::filesystem::is_directory(dir)) throw InputError("'" + dir.string() + "' is not a directory of recordings");
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.is_regular_file() && e.path().extension() == ".jsonl") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError("'" + dir.string() + "' holds no recordings (*.jsonl)");
+  return files;
+}
+
+}  // namespace tactus::io

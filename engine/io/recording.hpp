@@ -1,0 +1,95 @@
+#pragma once
+// Recordings of demonstrations and runs: JSON Lines, streamed to disk while they are made, so a
+// crash or kill keeps every frame up to the last flush (at most a fraction of a second). Readable
+// without Tactus (Python: one json.loads per line). See docs/recordings.md.
+//
+//   line 1: {"format": "tactus.recording", "version": 1, "task": "scrape", "scene": "scrape",
+//            "source": "scripted" | "person" | ..., "object": "spatula", "seed": 3 | null,
+//            "physics_rate_hz": 1000, "sensor_rate_hz": 50,
+//            "units": {...}, "layout": {"pads": [{"rows", "cols", "cell_centers_cm"}, ...]},
+//            "info": {"NAME": number, ...}}
+//   then one line per tactile frame:
+//           {"t": s, "hand": {"position_m": [x,y,z], "quaternion_xyzw": [..]}, "target": {...},
+//            "object_in_hand": {"x_cm", "y_cm", "angle_deg"} | null, "opening_m": m,
+//            "accel_g": [[x,y,z], [x,y,z]], "normal_force_n": [f0, f1],
+//            "pressure_kpa": [pad 0 rows x cols, pad 1 ...], "adc": [...]}
+// A last line cut short by a kill is ignored by the reader (and reported as `truncated`).
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/scene/scene_spec.hpp"
+#include "engine/sensors/tactile_frame.hpp"
+
+namespace tactus::io {
+
+inline constexpr const char* kRecordingFormat = "tactus.recording";
+inline constexpr int kRecordingVersion = 1;
+
+struct RecordingHeader {
+  std::string task;    // "scrape", "push", "pull", "free", ...
+  std::string scene;
+  std::string source = "scripted";
+  std::string object;
+  std::optional<std::uint64_t> seed;
+  double physics_rate_hz = 1000.0;
+  double sensor_rate_hz = 50.0;
+  std::shared_ptr<const SensorLayout> layout;
+  std::map<std::string, double> info;
+};
+
+struct RecordedFrame {
+  sensors::TactileFrame sensors;
+  Eigen::Isometry3d hand = Eigen::Isometry3d::Identity();    // measured end-effector pose
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();  // commanded impedance target
+  std::optional<scene::InHandPose> object_in_hand;            // simulator's ground truth
+};
+
+struct Recording {
+  RecordingHeader header;
+  std::vector<RecordedFrame> frames;
+  bool truncated = false;  // the file ended inside a line (killed while writing)
+};
+
+// Streams a recording. The header is on disk when the constructor returns; frames are written
+// through to the kernel at least every `flush_interval` of wall time (and on close), so killing
+// the process loses at most that much.
+class RecordingWriter {
+ public:
+  RecordingWriter(const std::filesystem::path& path, const RecordingHeader& header,
+                  std::chrono::milliseconds flush_interval = std::chrono::milliseconds(250));
+  ~RecordingWriter();
+  RecordingWriter(const RecordingWriter&) = delete;
+  RecordingWriter& operator=(const RecordingWriter&) = delete;
+
+  void append(const RecordedFrame& frame);
+  void flush();
+  void close();  // flushes and fsyncs; further appends are errors
+  [[nodiscard]] long long frames_written() const { return frames_; }
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  void write_all(const std::string& bytes);
+
+  std::filesystem::path path_;
+  int fd_ = -1;
+  std::shared_ptr<const SensorLayout> layout_;
+  std::string buffer_;
+  std::chrono::steady_clock::time_point last_flush_;
+  std::chrono::milliseconds flush_interval_;
+  long long frames_ = 0;
+};
+
+std::string format_recording_frame(const SensorLayout& layout, const RecordedFrame& frame);
+Recording parse_recording(const std::string& text, const std::string& source);
+Recording read_recording(const std::filesystem::path& path);
+
+// The recordings (*.jsonl) of a folder, sorted by name; InputError if there are none.
+std::vector<std::filesystem::path> recording_files(const std::filesystem::path& dir);
+
+}  // namespace tactus::io
