@@ -84,7 +84,9 @@ TEST(KernelBasis, ActiveRangeCoversEveryNonZeroActivation) {
     EXPECT_GT(phi[a.first], 0.0);
     EXPECT_GT(phi[a.first + a.count - 1], 0.0);
     for (Eigen::Index i = 0; i < 50; ++i) {
-      if (i < a.first || i >= a.first + a.count) EXPECT_EQ(phi[i], 0.0) << "z=" << z << " i=" << i;
+      if (i < a.first || i >= a.first + a.count) {
+        EXPECT_EQ(phi[i], 0.0) << "z=" << z << " i=" << i;
+      }
     }
   }
 }

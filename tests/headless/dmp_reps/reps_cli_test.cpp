@@ -30,7 +30,10 @@ Episodes episodes() {
     for (int j = 0; j < 4; ++j) e.theta(i, j) = rng.normal(0.0, 0.5);
     e.reward[i] = -(e.theta.row(i) - Eigen::RowVector4d(1, -1, 0.5, 0)).squaredNorm();
     e.csv += io::format_number(e.reward[i]);
-    for (int j = 0; j < 4; ++j) e.csv += "," + io::format_number(e.theta(i, j));
+    for (int j = 0; j < 4; ++j) {
+      e.csv += ',';
+      e.csv += io::format_number(e.theta(i, j));
+    }
     e.csv += "\n";
   }
   return e;
