@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
@@ -72,7 +73,7 @@ std::optional<Eigen::Vector2d> resolve_anchor(Studio& studio, const std::string&
 
 Json px_json(const std::optional<Eigen::Vector2d>& p) {
   if (!p) return nullptr;
-  return Json::array({std::round(p->x()), std::round(p->y())});
+  return Json::array({static_cast<int>(std::lround(p->x())), static_cast<int>(std::lround(p->y()))});
 }
 
 }  // namespace
@@ -251,7 +252,7 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
       st["table_px"] = px_json(resolve_anchor(*studio, "table"));
       st["pid"] = static_cast<long long>(getpid());
       try {
-        io::write_file_atomic(o.status, st.dump(2) + "\n");
+        io::write_file_atomic(o.status, st.dump() + "\n");  // one line: easy for shell scripts
       } catch (const std::exception& e) {
         std::fprintf(stderr, "tactus: %s\n", e.what());
       }

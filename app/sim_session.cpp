@@ -100,12 +100,13 @@ AdvanceResult SimSession::advance(double wall_dt_s) {
     owed_s_ = settings_.max_backlog_s;
   }
   const double start = clock_();
-  while (owed_s_ >= dt) {
+  const double due = dt * (1.0 - 1e-6);  // a step is due once (almost) a whole dt is owed: no lost steps to rounding
+  while (owed_s_ >= due) {
     one_step();
     owed_s_ -= dt;
     ++r.steps;
     if (clock_() - start > settings_.frame_budget_s) {
-      r.budget_hit = owed_s_ >= dt;
+      r.budget_hit = owed_s_ >= due;
       break;
     }
   }

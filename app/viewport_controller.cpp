@@ -83,7 +83,7 @@ void ViewportController::update(const PointerState& p, bool ui_has_mouse, const 
 }
 
 void ViewportController::cancel(TeachController& teach) {
-  if (gesture_ == Gesture::kDrag) teach.cancel_drag();
+  if (teach.dragging()) teach.cancel_drag();
   gesture_ = Gesture::kNone;
 }
 
