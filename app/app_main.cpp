@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <future>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -31,6 +32,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 using SteadyClock = std::chrono::steady_clock;
+constexpr long long kStartupFrames = 10;  // shader compilation, first uploads: not steady state
 
 double seconds_between(SteadyClock::time_point a, SteadyClock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -120,10 +122,23 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
   PointerState script_pointer;
   std::vector<std::string> saved_screenshots;
   int screenshot_counter = 0;
+  std::vector<std::pair<std::string, std::future<std::string>>> pending_shots;  // path, error ("" = saved)
+  auto finish_shot = [&](std::pair<std::string, std::future<std::string>>& shot) {
+    const std::string error = shot.second.get();
+    if (error.empty()) {
+      saved_screenshots.push_back(shot.first);
+      studio->set_message("screenshot saved to " + shot.first);
+    } else {
+      studio->set_message("screenshot failed: " + error);
+      std::fprintf(stderr, "tactus: screenshot failed: %s\n", error.c_str());
+    }
+  };
   std::optional<double> first_frame_s, first_frame_age_s;
   SteadyClock::time_point first_frame_start{};
   bool status_written = false;
   int exit_code = 0;
+  long long real_key_presses = 0;          // from the window system (not the script)
+  double behind_at_startup_s = 0.0;        // simulated time dropped during the first frames
   // TACTUS_PROFILE=1: finish the GPU work after each stage, so the summary's phase times are real
   // (costs a little frame rate).
   const char* profile_env = std::getenv("TACTUS_PROFILE");
@@ -140,6 +155,7 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
     window->poll_events();
     PointerState pointer = window->pointer();
     std::vector<KeyPress> keys = window->take_key_presses();
+    real_key_presses += static_cast<long long>(keys.size());
     std::vector<std::string> shots;
     bool quit = window->should_close();
     if (script) {
@@ -222,15 +238,25 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
           std::snprintf(name, sizeof name, "tactus-screenshot-%03d.png", ++screenshot_counter);
           path = (std::filesystem::path(o.screenshot_dir) / name).string();
         }
-        try {
-          render::write_png(path, image);
-          saved_screenshots.push_back(path);
-          studio->set_message("screenshot saved to " + path);
-        } catch (const std::exception& e) {
-          studio->set_message(std::string("screenshot failed: ") + e.what());
-          std::fprintf(stderr, "tactus: screenshot failed: %s\n", e.what());
-        }
+        // PNG encoding takes tens of milliseconds: off the UI thread.
+        pending_shots.push_back({path, std::async(std::launch::async, [path, image] {
+                                   try {
+                                     render::write_png(path, image);
+                                     return std::string();
+                                   } catch (const std::exception& e) {
+                                     return std::string(e.what());
+                                   }
+                                 })});
+        studio->set_message("saving screenshot " + path + " ...");
       }
+    }
+    for (auto it = pending_shots.begin(); it != pending_shots.end();) {
+      if (it->second.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+        ++it;
+        continue;
+      }
+      finish_shot(*it);
+      it = pending_shots.erase(it);
     }
     const SteadyClock::time_point render_end = SteadyClock::now();
     window->swap_buffers();
@@ -259,6 +285,7 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
       status_written = true;
     }
 
+    if (frame == kStartupFrames) behind_at_startup_s = studio->session().behind_s();
     FramePhases ph;
     ph.ui_s = seconds_between(ui_start, render_start) - physics_s;
     ph.physics_s = physics_s;
@@ -274,6 +301,9 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
     ph.frame_s = seconds_between(start, SteadyClock::now());
     timer.record(ph);
   }
+
+  for (auto& shot : pending_shots) finish_shot(shot);  // wait for the last screenshots
+  pending_shots.clear();
 
   if (!o.summary.empty()) {
     const SimSession& sim = studio->session();
@@ -301,6 +331,9 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
     s["sim_time_s"] = sim.world().time_s();
     s["sim_behind_s"] = sim.behind_s();
     s["sim_frames_behind"] = sim.frames_behind();
+    s["sim_behind_after_startup_s"] = timer.frames() > kStartupFrames ? sim.behind_s() - behind_at_startup_s : 0.0;
+    s["key_presses"] = real_key_presses;
+    s["help_open_at_exit"] = studio->view().show_help;
     s["tactile"] = {{"frames", tt.frames},
                     {"frames_with_pressure", tt.frames_with_pressure},
                     {"max_pressure_kpa", {tt.max_pressure_kpa[0], tt.max_pressure_kpa[1]}},
