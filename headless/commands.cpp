@@ -8,6 +8,7 @@ const std::vector<Command>& all_commands() {
       grasp_command(),
       calibrate_command(),
       teach_command(),
+      grasps_command(),
       bench_command(),
       similarity_command(),
       pca_command(),

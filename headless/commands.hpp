@@ -8,6 +8,7 @@ Command simulate_command();
 Command grasp_command();
 Command calibrate_command();
 Command teach_command();
+Command grasps_command();
 Command bench_command();
 Command similarity_command();  // cmd_similarity.cpp: tactile kernel similarity matrix
 Command pca_command();         // cmd_pca.cpp: PCA of tactile frames

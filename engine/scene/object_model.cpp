@@ -56,8 +56,8 @@ constexpr double kMaxSize = 2.0;  // metres: no tool is larger
 
 ObjectPart read_part(const TomlTable& t) {
   ObjectPart part;
-  const std::string shape = t.choice_or("shape", {"box", "cylinder", "sphere", "capsule", "hull"}, "");
-  if (shape.empty()) t.fail("shape", "missing; choose one of \"box\", \"cylinder\", \"sphere\", \"capsule\", \"hull\"");
+  const std::string shape = t.choice_or("shape", {"box", "cylinder", "cone", "sphere", "capsule", "hull"}, "");
+  if (shape.empty()) t.fail("shape", "missing; choose one of \"box\", \"cylinder\", \"cone\", \"sphere\", \"capsule\", \"hull\"");
   std::vector<std::string> allowed = {"shape", "center_m", "rpy_deg", "mass_kg", "color"};
   if (shape == "box") {
     part.shape = PartShape::kBox;
@@ -68,6 +68,19 @@ ObjectPart read_part(const TomlTable& t) {
     part.radius_m = t.number("radius_m", 1e-4, kMaxSize);
     part.length_m = t.number("length_m", shape == "capsule" ? 0.0 : 1e-4, kMaxSize);
     allowed.insert(allowed.end(), {"radius_m", "length_m"});
+  } else if (shape == "cone") {
+    // A truncated cone along x (a tapered handle), stored as the hull of two 24-gons.
+    part.shape = PartShape::kHull;
+    const double r0 = t.number("radius0_m", 1e-4, kMaxSize);
+    const double r1 = t.number("radius1_m", 1e-4, kMaxSize);
+    const double half = 0.5 * t.number("length_m", 1e-4, kMaxSize);
+    constexpr int kSides = 24;
+    for (int k = 0; k < kSides; ++k) {
+      const double a = 2.0 * kPi * k / kSides;
+      part.hull_points_m.emplace_back(-half, r0 * std::cos(a), r0 * std::sin(a));
+      part.hull_points_m.emplace_back(half, r1 * std::cos(a), r1 * std::sin(a));
+    }
+    allowed.insert(allowed.end(), {"radius0_m", "radius1_m", "length_m"});
   } else if (shape == "sphere") {
     part.shape = PartShape::kSphere;
     part.radius_m = t.number("radius_m", 1e-4, kMaxSize);

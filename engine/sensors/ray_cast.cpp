@@ -1,7 +1,6 @@
 #include "engine/sensors/ray_cast.hpp"
 
-#include <LinearMath/btAlignedObjectArray.h>
-#include <LinearMath/btGeometryUtil.h>
+#include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
 #include <cmath>
@@ -79,15 +78,37 @@ std::vector<RayPart> make_ray_parts(const std::vector<scene::ObjectPart>& parts)
         r.bounding_radius = p.radius_m;
         break;
       case PartShape::kHull: {
-        btAlignedObjectArray<btVector3> vertices;
+        // Faces of the hull (Bullet's hull computer, robust for thin and small hulls), each as an
+        // outward plane n . p + d = 0 from Newell's normal of its vertex loop.
+        std::vector<double> coords;
+        Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
         for (const auto& q : p.hull_points_m) {
-          vertices.push_back(btVector3(q.x(), q.y(), q.z()));
+          coords.insert(coords.end(), {q.x(), q.y(), q.z()});
+          centroid += q;
           r.bounding_radius = std::max(r.bounding_radius, q.norm());
         }
-        btAlignedObjectArray<btVector3> planes;
-        btGeometryUtil::getPlaneEquationsFromVertices(vertices, planes);
-        for (int i = 0; i < planes.size(); ++i) {
-          r.planes.emplace_back(planes[i].x(), planes[i].y(), planes[i].z(), planes[i][3]);
+        centroid /= static_cast<double>(p.hull_points_m.size());
+        btConvexHullComputer hull;
+        hull.compute(coords.data(), 3 * sizeof(double), static_cast<int>(p.hull_points_m.size()), 0.0, 0.0);
+        for (int f = 0; f < hull.faces.size(); ++f) {
+          const btConvexHullComputer::Edge* first = &hull.edges[hull.faces[f]];
+          const btConvexHullComputer::Edge* e = first;
+          Eigen::Vector3d n = Eigen::Vector3d::Zero(), mean = Eigen::Vector3d::Zero();
+          int count = 0;
+          do {
+            const btVector3& a = hull.vertices[e->getSourceVertex()];
+            const btVector3& b = hull.vertices[e->getTargetVertex()];
+            n += Eigen::Vector3d((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
+                                 (a.x() - b.x()) * (a.y() + b.y()));
+            mean += Eigen::Vector3d(a.x(), a.y(), a.z());
+            ++count;
+            e = e->getNextEdgeOfFace();
+          } while (e != first && count < 1000);
+          if (n.norm() <= 0) continue;
+          n.normalize();
+          mean /= count;
+          if (n.dot(centroid - mean) > 0) n = -n;  // outward
+          r.planes.emplace_back(n.x(), n.y(), n.z(), -n.dot(mean));
         }
         break;
       }

@@ -1,6 +1,6 @@
 #include "engine/world/sim_body.hpp"
 
-#include <LinearMath/btGeometryUtil.h>
+#include <LinearMath/btConvexHullComputer.h>
 
 #include <stdexcept>
 
@@ -37,14 +37,12 @@ std::unique_ptr<btCollisionShape> make_child(const ObjectPart& p) {
     case PartShape::kHull: {
       // Bullet inflates a hull by its margin; shrink the faces by the margin first so the
       // collision surface stays where the file puts it.
-      btAlignedObjectArray<btVector3> points, planes, shrunk;
-      for (const auto& q : p.hull_points_m) points.push_back(to_bt(q));
-      btGeometryUtil::getPlaneEquationsFromVertices(points, planes);
-      for (int i = 0; i < planes.size(); ++i) planes[i][3] += kCollisionMargin;
-      btGeometryUtil::getVerticesFromPlaneEquations(planes, shrunk);
+      std::vector<double> coords;
+      for (const auto& q : p.hull_points_m) coords.insert(coords.end(), {q.x(), q.y(), q.z()});
+      btConvexHullComputer shrunk;
+      shrunk.compute(coords.data(), 3 * sizeof(double), static_cast<int>(p.hull_points_m.size()), kCollisionMargin, 0.25);
       auto hull = std::make_unique<btConvexHullShape>();
-      const auto& use = shrunk.size() >= 4 ? shrunk : points;
-      for (int i = 0; i < use.size(); ++i) hull->addPoint(use[i], false);
+      for (int i = 0; i < shrunk.vertices.size(); ++i) hull->addPoint(shrunk.vertices[i], false);
       hull->recalcLocalAabb();
       hull->optimizeConvexHull();
       s = std::move(hull);

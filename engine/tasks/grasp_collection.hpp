@@ -1,0 +1,31 @@
+#pragma once
+// Grasp datasets for in-hand localization (thesis 4.2.1): many grasps of one object at random
+// reachable in-hand poses with one grip force, each with its tactile frame(s) after settling and the
+// true pose of the object's reference frame.
+#include <cstdint>
+#include <functional>
+#include <optional>
+
+#include "engine/io/grasp_dataset.hpp"
+#include "engine/scene/scene_spec.hpp"
+
+namespace tactus::tasks {
+
+struct GraspCollectionOptions {
+  int count = 40;
+  double grip_force_n = 15.0;
+  // Random poses: the object's grip point (its file's [grasp] grip_point_m) within +-offset_cm of
+  // the pad centre along x and y, the handle angle uniform in [angle_min_deg, angle_max_deg].
+  // Unset: the object file's [grasp] values.
+  std::optional<double> offset_cm;
+  std::optional<double> angle_min_deg, angle_max_deg;
+  int frames = 1;            // consecutive frames recorded after settling
+  double settle_s = 0.5;
+  int max_attempts = 50;     // per grasp, for poses that would put the object inside the hand
+};
+
+io::GraspDataset collect_grasps(const scene::SceneSpec& base, const scene::ObjectModel& object,
+                                const GraspCollectionOptions& options, std::uint64_t seed,
+                                const std::function<void(int, int)>& progress = {});
+
+}  // namespace tactus::tasks
