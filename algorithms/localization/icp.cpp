@@ -80,7 +80,7 @@ IcpAlignment icp_align(const IcpModel& model, const std::vector<Observation>& ob
   Eigen::Matrix2Xd a(2, n), b(2, n);
   Eigen::VectorXd query(2 + kPatchCells);
   double previous = 0.0;
-  for (int it = 1; it <= p.max_iterations; ++it) {
+  for (int it = 0;; ++it) {
     double sum = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
       const Observation& o = observations[static_cast<std::size_t>(i)];
@@ -93,11 +93,11 @@ IcpAlignment icp_align(const IcpModel& model, const std::vector<Observation>& ob
     }
     const double mean = sum / static_cast<double>(n);
     out.mean_distance_cm = mean;
-    out.iterations = it;
-    if (mean <= p.threshold_cm || (it > 1 && previous - mean < p.tolerance_cm)) break;
+    if (it == p.max_iterations || mean <= p.threshold_cm || (it > 0 && previous - mean < p.tolerance_cm)) break;
     previous = mean;
     // Accumulate: R_total = R R_total, t_total = R t_total + t.
     out.hand_to_object = rigid_transform_2d(a, b) * out.hand_to_object;
+    out.iterations = it + 1;
   }
   return out;
 }

@@ -30,7 +30,7 @@ enum class IcpInit { kIdentity, kCentroid, kMultiStart };
 
 struct IcpParams {
   double appearance_weight_cm_per_kpa = 0.001;  // w
-  int max_iterations = 50;
+  int max_iterations = 50;     // updates of the transform, at most
   double tolerance_cm = 1e-6;   // stop when the mean distance improves by less than this
   double threshold_cm = 0.0;    // stop when the mean distance is below this (0: never)
   IcpInit init = IcpInit::kMultiStart;
@@ -52,8 +52,8 @@ struct IcpModel {
 
 struct IcpAlignment {
   Se2 hand_to_object;          // T
-  double mean_distance_cm = 0.0;
-  int iterations = 0;
+  double mean_distance_cm = 0.0;  // mean joint-space nearest-neighbour distance at T
+  int iterations = 0;             // updates of T made (at most max_iterations)
 };
 
 IcpModel fit_icp(const std::vector<TrainingGrasp>& grasps, const IcpParams& params);

@@ -18,12 +18,12 @@ void check_params(const PhorParams& p) {
   if (p.particles < 1) throw std::invalid_argument("phor: particles must be >= 1");
 }
 
-// A draw of the compatibility potential: one of its particles plus kernel noise.
-Se2 sample_potential(const std::vector<Se2>& particles, const Se2Bandwidth& h, Rng& rng) {
-  const Se2& p = particles[rng.below(particles.size())];
-  const double nx = rng.normal(), ny = rng.normal(), nt = rng.normal();
-  return {p.x + h.position_m * nx, p.y + h.position_m * ny, wrap_angle(p.theta + h.angle_rad * nt)};
-}
+// Draws are particles picked by weight, without the kernel's noise: every hop of the tree would
+// otherwise add a bandwidth of noise, and angular noise grows into position noise through the
+// lever arm of the relative offsets (centimetres per 15 degrees). Kernels still smooth every
+// density that is evaluated (products, modes).
+Se2 draw(const Se2Kde& k, Rng& rng) { return k.particle(k.sample_index(rng)); }
+Se2 draw(const std::vector<Se2>& particles, Rng& rng) { return particles[rng.below(particles.size())]; }
 
 // The product of densities by importance sampling from their equal mixture.
 Se2Kde product(const std::vector<Se2Kde>& factors, int particles, Rng& rng) {
@@ -35,7 +35,7 @@ Se2Kde product(const std::vector<Se2Kde>& factors, int particles, Rng& rng) {
   log_w.reserve(static_cast<std::size_t>(particles));
   std::vector<double> logs(n);
   for (int s = 0; s < particles; ++s) {
-    const Se2 x = factors[static_cast<std::size_t>(s) % n].sample(rng);
+    const Se2 x = draw(factors[static_cast<std::size_t>(s) % n], rng);
     double sum_log = 0.0, max_log = -std::numeric_limits<double>::infinity();
     for (std::size_t c = 0; c < n; ++c) {
       logs[c] = factors[c].log_density_cutoff(x);
@@ -113,8 +113,8 @@ PhorModel fit_phor(const std::vector<TrainingGrasp>& grasps, const PhorParams& p
       Se2Kde parent(params.bandwidth);
       parent.reserve(static_cast<std::size_t>(params.particles));
       for (int s = 0; s < params.particles; ++s) {
-        const Se2 sa = density[static_cast<std::size_t>(a)].sample(rng);
-        const Se2 sb = density[static_cast<std::size_t>(b)].sample(rng);
+        const Se2 sa = draw(density[static_cast<std::size_t>(a)], rng);
+        const Se2 sb = draw(density[static_cast<std::size_t>(b)], rng);
         const Se2 avg = average_pose(sa, sb);
         parent.add(avg);
         m.nodes[static_cast<std::size_t>(a)].to_parent.push_back(sa.inverse() * avg);
@@ -127,8 +127,13 @@ PhorModel fit_phor(const std::vector<TrainingGrasp>& grasps, const PhorParams& p
     }
     level = std::move(next);
   }
-  const auto top_modes = find_modes(density.back(), params.mean_shift);
-  m.correction = top_modes.front().pose.inverse();
+  // Step 4: the training observations are one scene with the object at the origin.
+  m.correction = Se2::identity();
+  std::vector<ObservedGrasp> scene;
+  for (const auto& g : grasps) scene.push_back({g.observations, g.object_pose.inverse()});
+  const PoseEstimate top = infer_phor(m, scene, rng);
+  if (!top.valid) throw std::logic_error("phor: no top belief from the training observations");
+  m.correction = top.pose.inverse();
   return m;
 }
 
@@ -187,7 +192,7 @@ PoseEstimate infer_phor(const PhorModel& m, const std::vector<ObservedGrasp>& gr
       const auto& psi = m.nodes[static_cast<std::size_t>(c)].to_parent;
       Se2Kde msg(h);
       msg.reserve(static_cast<std::size_t>(m.params.particles));
-      for (int s = 0; s < m.params.particles; ++s) msg.add(from.sample(rng) * sample_potential(psi, h, rng));
+      for (int s = 0; s < m.params.particles; ++s) msg.add(draw(from, rng) * draw(psi, rng));
       messages.push_back(std::move(msg));
     }
     if (messages.size() == 1) {

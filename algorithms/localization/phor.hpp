@@ -15,8 +15,12 @@
 //     child-to-parent compatibility particles s_c^-1 * parent: the parent's pose in the child's
 //     frame. (The thesis subtracts poses component-wise, which holds only at the training angle;
 //     the frame-relative form stays valid at any angle.) Meta-feature densities are then dropped.
-//  4. The correcting transform takes the top feature's pose (the highest mode of its density in
-//     the object frame) to the reference frame: correction = T_top^-1.
+//  4. The correcting transform takes the top feature's pose to the reference frame. The top
+//     feature's pose is taken as inference itself sees it: the tree is run on the training
+//     observations (in the object frame), and the highest mode T_top of that top belief gives
+//     correction = T_top^-1. (The mode of the pairwise averages drawn in step 3 differs from it:
+//     a product of messages is not the density of the averages, so using it would bias every
+//     estimate by the same transform.)
 // Infer (upward messages only; the top belief is what the pose needs):
 //  - observations are assigned to their nearest codebook entry; each leaf's observation
 //    potential is the KDE of its observations' poses (leaves nobody observed send nothing);
@@ -24,6 +28,10 @@
 //    from the compatibility potential; a parent's belief is the product of its incoming messages,
 //    by importance sampling from their equal mixture (weights prod m / mixture, in log space);
 //  - the modes of the top belief, each composed with the correction, are the pose hypotheses.
+// Draws (steps 3 and every message and proposal) pick particles by weight without adding kernel
+// noise: each hop would otherwise add a bandwidth of noise, which the rotation of the relative
+// offsets turns into centimetres of position noise per hop. The kernels still smooth every density
+// that is evaluated (the importance weights and the mode search).
 #include <Eigen/Core>
 #include <vector>
 
@@ -38,7 +46,7 @@ namespace tactus::localization {
 struct PhorParams {
   // Defaults from synthetic trials (docs/localization.md): a large codebook keeps each cluster's
   // appearance, and so its gradient orientation, tight; fewer particles leave the top belief
-  // ragged with many spurious modes.
+  // ragged, with spurious modes.
   int codebook_size = 32;
   int kmeans_iterations = 100;
   int particles = 1000;  // per meta-feature density, message and belief

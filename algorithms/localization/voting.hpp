@@ -36,7 +36,8 @@ namespace tactus::localization {
 struct VotingParams {
   int neighbors = 5;            // K nearest appearances per observed patch
   double epsilon_kpa = 0.01;    // eps of the vote weight 1 / (d + eps), d in kPa
-  Se2Bandwidth bandwidth{0.01, 0.17453292519943295};  // 1 cm, 10 degrees
+  // 2 cm, 20 degrees: the best of 1/10, 2/20 and 3/30 in synthetic leave-one-out trials.
+  Se2Bandwidth bandwidth{0.02, 0.3490658503988659};
   bool use_patch_orientation = true;
   int grid_rotations = 4;       // 1, 2 or 4 (see above)
   MeanShiftParams mean_shift;
