@@ -229,46 +229,46 @@ GraspDataset parse_grasp_dataset(const std::string& text, const std::string& sou
       check_keys(j, {"format", "version", "object", "symmetry_deg", "grip_force_n", "seed", "source",
                      "grasp_count", "units", "layout", "notes", "info"},
                  where);
-      d.object = jf::text(jf::member(j, "object", where), where + ": field 'object'");
-      if (d.object.empty()) throw InputError(where + ": field 'object' is empty");
-      d.symmetry_deg = jf::finite_number(jf::member(j, "symmetry_deg", where), where + ": field 'symmetry_deg'");
+      d.object = jf::text(jf::member(j, "object", where), where + ": object");
+      if (d.object.empty()) throw InputError(where + ": object: must not be empty");
+      d.symmetry_deg = jf::finite_number(jf::member(j, "symmetry_deg", where), where + ": symmetry_deg");
       if (!valid_symmetry(d.symmetry_deg)) {
-        throw InputError(where + ": field 'symmetry_deg': must be 0 or a divisor of 360 (180 for a roll of tape)");
+        throw InputError(where + ": symmetry_deg: must be 0 or a divisor of 360 (180 for a roll of tape)");
       }
-      d.grip_force_n = jf::finite_number(jf::member(j, "grip_force_n", where), where + ": field 'grip_force_n'");
-      if (d.grip_force_n < 0.0) throw InputError(where + ": field 'grip_force_n': must be >= 0");
+      d.grip_force_n = jf::finite_number(jf::member(j, "grip_force_n", where), where + ": grip_force_n");
+      if (d.grip_force_n < 0.0) throw InputError(where + ": grip_force_n: must be >= 0");
       const Json& seed = jf::member(j, "seed", where);
       if (!seed.is_null()) {
         d.seed = static_cast<std::uint64_t>(
-            jf::integer(seed, 0, 9223372036854775807LL, where + ": field 'seed' (an integer or null)"));
+            jf::integer(seed, 0, 9223372036854775807LL, where + ": seed (an integer or null)"));
       }
-      d.source = jf::text(jf::member(j, "source", where), where + ": field 'source'");
-      declared_count = jf::integer(jf::member(j, "grasp_count", where), 0, 100000000, where + ": field 'grasp_count'");
+      d.source = jf::text(jf::member(j, "source", where), where + ": source");
+      declared_count = jf::integer(jf::member(j, "grasp_count", where), 0, 100000000, where + ": grasp_count");
       const Json& units = jf::member(j, "units", where);
       const std::vector<std::pair<std::string, std::string>> expected = {
           {"position", "cm"}, {"angle", "deg"}, {"pressure", "kPa"}, {"time", "s"}};
-      check_keys(units, {"position", "angle", "pressure", "time"}, where + ": field 'units'");
+      check_keys(units, {"position", "angle", "pressure", "time"}, where + ": units");
       for (const auto& [k, v] : expected) {
-        const std::string got = jf::text(jf::member(units, k, where + ": field 'units'"), where + ": field 'units." + k + "'");
+        const std::string got = jf::text(jf::member(units, k, where + ": units"), where + ": units." + k);
         if (got != v) {
-          throw InputError(where + ": field 'units." + k + "' is '" + got + "'; this version needs '" + v + "'");
+          throw InputError(where + ": units." + k + " is '" + got + "'; this version needs '" + v + "'");
         }
       }
-      d.layout = layout_from_json(jf::member(j, "layout", where), where + ": field 'layout'");
-      if (j.contains("notes")) d.notes = jf::text(j["notes"], where + ": field 'notes'");
-      if (j.contains("info")) d.info = info_from_json(j["info"], where + ": field 'info'");
+      d.layout = layout_from_json(jf::member(j, "layout", where), where + ": layout");
+      if (j.contains("notes")) d.notes = jf::text(j["notes"], where + ": notes");
+      if (j.contains("info")) d.info = info_from_json(j["info"], where + ": info");
       have_header = true;
       continue;
     }
     check_keys(j, {"index", "true_pose", "frames", "info"}, where);
     GraspRecord g;
-    g.index = static_cast<int>(jf::integer(jf::member(j, "index", where), 0, 2147483647, where + ": field 'index'"));
+    g.index = static_cast<int>(jf::integer(jf::member(j, "index", where), 0, 2147483647, where + ": index"));
     if (!seen.insert(g.index).second) {
-      throw InputError(where + ": field 'index': grasp " + std::to_string(g.index) + " appears twice");
+      throw InputError(where + ": index: grasp " + std::to_string(g.index) + " appears twice");
     }
     const Json& tp = jf::member(j, "true_pose", where);
     if (!tp.is_null()) {
-      const std::string at = where + ": field 'true_pose'";
+      const std::string at = where + ": true_pose";
       check_keys(tp, {"x_cm", "y_cm", "angle_deg"}, at);
       scene::InHandPose p;
       p.x_cm = jf::finite_number(jf::member(tp, "x_cm", at), at + ".x_cm");
@@ -278,30 +278,30 @@ GraspDataset parse_grasp_dataset(const std::string& text, const std::string& sou
     }
     const Json& frames = jf::member(j, "frames", where);
     if (!frames.is_array() || frames.empty()) {
-      throw InputError(where + ": field 'frames': expected a non-empty list of frames");
+      throw InputError(where + ": frames: expected a non-empty list of frames");
     }
     for (std::size_t f = 0; f < frames.size(); ++f) {
-      const std::string at = where + ": field 'frames[" + std::to_string(f) + "]";
-      check_keys(frames[f], {"t", "pressure_kpa"}, at + "'");
+      const std::string at = where + ": frames[" + std::to_string(f) + "]";
+      check_keys(frames[f], {"t", "pressure_kpa"}, at);
       GraspFrame fr;
-      fr.t_s = jf::finite_number(jf::member(frames[f], "t", at + "'"), at + ".t'");
-      const Json& pads = jf::member(frames[f], "pressure_kpa", at + "'");
+      fr.t_s = jf::finite_number(jf::member(frames[f], "t", at), at + ".t");
+      const Json& pads = jf::member(frames[f], "pressure_kpa", at);
       const int pad_count = d.layout->pad_count();
       if (!pads.is_array() || static_cast<int>(pads.size()) != pad_count) {
-        throw InputError(at + ".pressure_kpa': expected one image per pad (" + std::to_string(pad_count) + ")");
+        throw InputError(at + ".pressure_kpa: expected one image (rows x cols) per pad, " + std::to_string(pad_count) + " pads");
       }
       fr.pressure = TactileImage(d.layout);
       for (int p = 0; p < pad_count; ++p) {
         const auto& pl = d.layout->pads[p];
         const Eigen::MatrixXd m = jf::matrix(pads[static_cast<std::size_t>(p)],
-                                             at + ".pressure_kpa[" + std::to_string(p) + "]'", pl.rows, pl.cols);
+                                             at + ".pressure_kpa[" + std::to_string(p) + "]", pl.rows, pl.cols);
         for (int r = 0; r < pl.rows; ++r) {
           for (int c = 0; c < pl.cols; ++c) fr.pressure.at(p, r, c) = m(r, c);
         }
       }
       g.frames.push_back(std::move(fr));
     }
-    if (j.contains("info")) g.info = info_from_json(j["info"], where + ": field 'info'");
+    if (j.contains("info")) g.info = info_from_json(j["info"], where + ": info");
     d.grasps.push_back(std::move(g));
   }
   if (!have_header) throw InputError(source + ": empty file; expected a " + std::string(kGraspDatasetFormat) + " header line");
