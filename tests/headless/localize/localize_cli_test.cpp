@@ -1,0 +1,255 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace tactus {
+namespace {
+
+using Json = nlohmann::json;
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+// A scratch directory in which tactus-headless runs.
+class Scratch {
+ public:
+  Scratch() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = std::filesystem::temp_directory_path() /
+           ("tactus_localize_cli_" + std::to_string(::getpid()) + "_" + info->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  ~Scratch() { std::filesystem::remove_all(dir_); }
+  [[nodiscard]] std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  [[nodiscard]] bool exists(const std::string& name) const { return std::filesystem::exists(dir_ / name); }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
+  [[nodiscard]] std::string read(const std::string& name) const {
+    std::ifstream in(dir_ / name);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  [[nodiscard]] CliRun run(const std::string& args) const {
+    const std::string out = path(".out"), err = path(".err");
+    const std::string cmd = "cd '" + dir_.string() + "' && '" + std::string(TACTUS_HEADLESS_BIN) + "' " + args + " > '" +
+                            out + "' 2> '" + err + "'";
+    const int raw = std::system(cmd.c_str());
+    CliRun r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = read(".out");
+    r.err = read(".err");
+    std::filesystem::remove(out);
+    std::filesystem::remove(err);
+    return r;
+  }
+
+ private:
+  std::filesystem::path dir_;
+};
+
+// A small synthetic dataset written by the CLI itself.
+void make_data(const Scratch& s, const std::string& tool = "tapered-handle", int count = 16) {
+  const CliRun r = s.run("localize synth --tool " + tool + " --count " + std::to_string(count) + " --seed 3 --out data.jsonl");
+  ASSERT_EQ(r.status, 0) << r.err;
+}
+
+TEST(LocalizeCli, SynthWritesADocumentedDataset) {
+  Scratch s;
+  const CliRun r = s.run("localize synth --tool tape --count 4 --seed 1 --out tape.jsonl --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  EXPECT_EQ(j["grasps"], 4);
+  EXPECT_EQ(j["symmetry_deg"], 180.0);
+  std::istringstream lines(s.read("tape.jsonl"));
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    const Json l = Json::parse(line);
+    if (n == 0) {
+      EXPECT_EQ(l["format"], "tactus.grasp-dataset");
+      EXPECT_EQ(l["source"], "synthetic");
+      EXPECT_EQ(l["object"], "tape");
+    } else {
+      EXPECT_EQ(l["index"], n - 1);
+    }
+    ++n;
+  }
+  EXPECT_EQ(n, 5);
+}
+
+TEST(LocalizeCli, LeaveOneOutPrintsMeansAndPerGraspErrors) {
+  Scratch s;
+  make_data(s);
+  const CliRun r = s.run("localize --data data.jsonl --method voting --cv loo --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  EXPECT_EQ(j["method"], "voting");
+  EXPECT_EQ(j["cv"], "loo");
+  EXPECT_EQ(j["grasps"], 16);
+  EXPECT_EQ(j["trials"], 16);
+  EXPECT_EQ(j["failed"], 0);
+  ASSERT_EQ(j["per_trial"].size(), 16u);
+  double sum_p = 0, sum_a = 0;
+  for (const auto& t : j["per_trial"]) {
+    ASSERT_EQ(t["grasps"].size(), 1u);
+    for (const char* k : {"true_pose", "estimate", "position_error_cm", "angle_error_deg", "modes", "observations"}) {
+      EXPECT_TRUE(t.contains(k)) << k;
+    }
+    EXPECT_TRUE(t["estimate"].contains("angle_deg"));
+    EXPECT_LE(t["modes"].size(), 3u);
+    EXPECT_TRUE(t["modes"][0].contains("density"));
+    // The error is the distance between the printed estimate and truth.
+    const double dx = t["estimate"]["x_cm"].get<double>() - t["true_pose"]["x_cm"].get<double>();
+    const double dy = t["estimate"]["y_cm"].get<double>() - t["true_pose"]["y_cm"].get<double>();
+    EXPECT_NEAR(t["position_error_cm"].get<double>(), std::hypot(dx, dy), 1e-9);
+    sum_p += t["position_error_cm"].get<double>();
+    sum_a += t["angle_error_deg"].get<double>();
+  }
+  EXPECT_NEAR(j["mean_position_error_cm"].get<double>(), sum_p / 16, 1e-9);
+  EXPECT_NEAR(j["mean_angle_error_deg"].get<double>(), sum_a / 16, 1e-9);
+  EXPECT_LT(j["mean_position_error_cm"].get<double>(), 2.0);
+  EXPECT_EQ(j["setup"]["params"]["grid_rotations"], 4);
+}
+
+TEST(LocalizeCli, LeaveTenOutGroupsAndTextOutput) {
+  Scratch s;
+  make_data(s);
+  const CliRun r = s.run("localize --data data.jsonl --method icp --cv l10o --group-size 5 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  EXPECT_EQ(j["group_size"], 5);
+  ASSERT_EQ(j["trials"], 4);  // 16 grasps: 5 + 5 + 5 + 1
+  EXPECT_EQ(j["per_trial"][3]["grasps"].size(), 1u);
+  EXPECT_TRUE(j["per_trial"][0]["modes"][0].contains("mean_residual_cm"));
+  EXPECT_EQ(j["setup"]["params"]["init"], "multistart");
+  const CliRun text = s.run("localize --data data.jsonl --method icp --cv l10o --group-size 5");
+  ASSERT_EQ(text.status, 0);
+  EXPECT_NE(text.out.find("mean_position_error_cm: "), std::string::npos);
+}
+
+TEST(LocalizeCli, SameSeedSameBytes) {
+  Scratch s;
+  make_data(s, "knob-handle", 8);
+  const std::string cmd = "localize --data data.jsonl --method phor --cv loo --particles 50 --codebook 6 --seed 4 --json";
+  const CliRun a = s.run(cmd), b = s.run(cmd);
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  const CliRun c = s.run("localize --data data.jsonl --method phor --cv loo --particles 50 --codebook 6 --seed 5 --json");
+  EXPECT_NE(a.out, c.out);
+}
+
+TEST(LocalizeCli, FitThenInferReusesTheModel) {
+  Scratch s;
+  make_data(s);
+  const CliRun fit = s.run("localize fit --data data.jsonl --method voting --out model.json --json");
+  ASSERT_EQ(fit.status, 0) << fit.err;
+  const Json f = Json::parse(fit.out);
+  EXPECT_EQ(f["grasps"], 16);
+  EXPECT_EQ(f["model_entries"].get<int>(), 4 * f["observations"].get<int>());
+  EXPECT_EQ(Json::parse(s.read("model.json"))["format"], "tactus.localization-model");
+
+  // New grasps of the same tool, with and without true poses.
+  ASSERT_EQ(s.run("localize synth --tool tapered-handle --count 5 --seed 99 --out new.jsonl").status, 0);
+  const CliRun inf = s.run("localize infer --model model.json --data new.jsonl --modes 2 --json");
+  ASSERT_EQ(inf.status, 0) << inf.err;
+  const Json j = Json::parse(inf.out);
+  EXPECT_EQ(j["method"], "voting");
+  ASSERT_EQ(j["estimates"].size(), 5u);
+  EXPECT_EQ(j["with_true_pose"], 5);
+  EXPECT_LT(j["mean_position_error_cm"].get<double>(), 2.0);
+  for (const auto& e : j["estimates"]) {
+    EXPECT_LE(e["modes"].size(), 2u);
+    EXPECT_TRUE(e.contains("position_error_cm"));
+  }
+  // Strip the true poses: estimates only.
+  std::string stripped;
+  std::istringstream lines(s.read("new.jsonl"));
+  std::string line;
+  bool header = true;
+  while (std::getline(lines, line)) {
+    Json l = Json::parse(line);
+    if (!header) l["true_pose"] = nullptr;
+    header = false;
+    stripped += l.dump() + "\n";
+  }
+  s.write("blind.jsonl", stripped);
+  const CliRun blind = s.run("localize infer --model model.json --data blind.jsonl --json");
+  ASSERT_EQ(blind.status, 0) << blind.err;
+  const Json b = Json::parse(blind.out);
+  EXPECT_EQ(b["with_true_pose"], 0);
+  EXPECT_FALSE(b.contains("mean_position_error_cm"));
+  EXPECT_FALSE(b["estimates"][0].contains("position_error_cm"));
+  EXPECT_EQ(b["estimates"][0]["estimate"], j["estimates"][0]["estimate"]);
+}
+
+TEST(LocalizeCli, BadArgumentsExitWith2AndSayWhatIsAllowed) {
+  Scratch s;
+  make_data(s, "tape", 6);
+  struct Case {
+    std::string args, expected;
+  };
+  const std::vector<Case> cases = {
+      {"localize --data data.jsonl --method hough --cv loo", "--method: 'hough' is not allowed; choose one of voting|icp|phor"},
+      {"localize --data data.jsonl --method voting --cv l5o", "--cv: 'l5o' is not allowed; choose one of loo|l10o"},
+      {"localize --method voting --cv loo", "missing required option --data"},
+      {"localize --data nothere.jsonl --method voting --cv loo", "cannot read 'nothere.jsonl': no such file"},
+      {"localize --data data.jsonl --method voting --cv l10o", "the group size must be 1 .. 5"},
+      {"localize --data data.jsonl --method voting --cv loo --grid-rotations 3", "--grid-rotations: '3' is not allowed"},
+      {"localize --data data.jsonl --method voting --cv loo --relative-pose hand --grid-rotations 4", "needs --relative-pose patch"},
+      {"localize --data data.jsonl --method voting --cv loo --neighbors 0", "--neighbors: '0' is out of range; allowed: 1 .. 1000"},
+      {"localize --data data.jsonl --method icp --cv loo --icp-init random", "choose one of identity|centroid|multistart"},
+      {"localize fit --data data.jsonl --method voting", "missing required option --out"},
+      {"localize fit --data data.jsonl --method voting --out nodir/m.json", "directory 'nodir' does not exist"},
+      {"localize infer --model none.json --data data.jsonl", "cannot read 'none.json'"},
+      {"localize synth --tool teapot --count 3 --out x.jsonl", "--tool: 'teapot' is not allowed"},
+      {"localize synth --tool tape --count 0 --out x.jsonl", "--count: '0' is out of range"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = s.run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+  EXPECT_FALSE(s.exists("x.jsonl"));
+}
+
+TEST(LocalizeCli, MalformedDataAndMismatchedModelsExitWith2) {
+  Scratch s;
+  make_data(s, "tape", 6);
+  std::string text = s.read("data.jsonl");
+  const std::size_t second = text.find('\n') + 1;
+  s.write("broken.jsonl", text.substr(0, second) + "{\"index\": 0, \"frames\": 3}\n");
+  const CliRun r = s.run("localize --data broken.jsonl --method voting --cv loo");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("broken.jsonl:2: missing field 'true_pose'"), std::string::npos) << r.err;
+
+  ASSERT_EQ(s.run("localize fit --data data.jsonl --method icp --out tape.json").status, 0);
+  ASSERT_EQ(s.run("localize synth --tool handle --count 3 --out other.jsonl").status, 0);
+  const CliRun m = s.run("localize infer --model tape.json --data other.jsonl");
+  EXPECT_EQ(m.status, 2);
+  EXPECT_NE(m.err.find("the grasps are of 'handle' but tape.json was fit on 'tape'"), std::string::npos) << m.err;
+}
+
+TEST(LocalizeCli, HelpListsTheCommands) {
+  Scratch s;
+  const CliRun r = s.run("--help");
+  ASSERT_EQ(r.status, 0);
+  for (const char* c : {"localize fit", "localize infer", "localize synth", "localize "}) {
+    EXPECT_NE(r.out.find(c), std::string::npos) << c;
+  }
+  const CliRun h = s.run("localize --help");
+  ASSERT_EQ(h.status, 0);
+  EXPECT_NE(h.out.find("--icp-init identity|centroid|multistart"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tactus
