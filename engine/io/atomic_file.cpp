@@ -24,6 +24,15 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
     throw InputError("cannot write '" + path.string() + "': directory '" + dir.string() +
                      "' does not exist");
   }
+  // A save replaces a regular file (or creates one). Renaming over anything else would replace a
+  // device, pipe or socket by a file (as root, `--out /dev/null` would destroy /dev/null).
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw InputError("cannot write '" + path.string() + "': it exists and is not a regular file (" +
+                     (std::filesystem::is_directory(st) ? "a directory" : "a device, pipe or socket") +
+                     "); saves replace regular files only");
+  }
   std::string tmpl = (dir / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) throw InputError("cannot write '" + path.string() + "': " + errno_text());
