@@ -1,0 +1,79 @@
+// In-hand localization: the voting scheme must localize one grasp well inside a 50 Hz control
+// period (target under 5 ms); the others are measured for comparison.
+#include <benchmark/benchmark.h>
+
+#include "algorithms/localization/localizer.hpp"
+#include "algorithms/localization/synthetic.hpp"
+
+namespace {
+
+using namespace tactus;
+using namespace tactus::localization;
+
+// 40 grasps of the tapered handle with sensor noise, as in the thesis's data sets.
+const std::vector<TrainingGrasp>& grasps() {
+  static const std::vector<TrainingGrasp> g = [] {
+    const SyntheticTool tool = synthetic_tool("tapered-handle");
+    const auto layout = SensorLayout::thesis_default();
+    std::vector<TrainingGrasp> out;
+    Rng root(1);
+    for (int i = 0; i < 40; ++i) {
+      Rng rng = root.split(static_cast<std::uint64_t>(i));
+      const Se2 pose = random_grasp_pose(tool, rng);
+      out.push_back({extract_observations(synthetic_image(tool, pose, layout, {0.5, 0.05}, rng), {}), pose});
+    }
+    return out;
+  }();
+  return g;
+}
+
+const LocalizationModel& model_from_39(Method m) {
+  static LocalizationModel models[3] = {
+      fit_model(Method::kVoting, {grasps().begin() + 1, grasps().end()}, {}, 1),
+      fit_model(Method::kIcp, {grasps().begin() + 1, grasps().end()}, {}, 1),
+      fit_model(Method::kPhor, {grasps().begin() + 1, grasps().end()}, {}, 1),
+  };
+  return models[static_cast<int>(m)];
+}
+
+void infer_one(benchmark::State& state, Method m) {
+  const LocalizationModel& model = model_from_39(m);
+  const std::vector<ObservedGrasp> one = {{grasps()[0].observations, Se2::identity()}};
+  for (auto _ : state) {
+    PoseEstimate e = infer_pose(model, one, 7);
+    benchmark::DoNotOptimize(e);
+  }
+  state.counters["observations"] = static_cast<double>(grasps()[0].observations.size());
+}
+
+void BM_VotingInferOneGrasp(benchmark::State& state) { infer_one(state, Method::kVoting); }
+void BM_IcpInferOneGrasp(benchmark::State& state) { infer_one(state, Method::kIcp); }
+void BM_PhorInferOneGrasp(benchmark::State& state) { infer_one(state, Method::kPhor); }
+
+// Features of one tactile frame plus the voting inference: the whole per-grasp cost.
+void BM_VotingFeaturesAndInfer(benchmark::State& state) {
+  const SyntheticTool tool = synthetic_tool("tapered-handle");
+  Rng rng(5);
+  const TactileImage img = synthetic_image(tool, grasps()[0].object_pose, SensorLayout::thesis_default(), {0.5, 0.05}, rng);
+  const LocalizationModel& model = model_from_39(Method::kVoting);
+  for (auto _ : state) {
+    PoseEstimate e = infer_pose(model, {{extract_observations(img, {}), Se2::identity()}}, 7);
+    benchmark::DoNotOptimize(e);
+  }
+}
+
+void BM_VotingFit39(benchmark::State& state) {
+  const std::vector<TrainingGrasp> train(grasps().begin() + 1, grasps().end());
+  for (auto _ : state) {
+    VotingModel m = fit_voting(train, {});
+    benchmark::DoNotOptimize(m);
+  }
+}
+
+BENCHMARK(BM_VotingInferOneGrasp)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VotingFeaturesAndInfer)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VotingFit39)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IcpInferOneGrasp)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PhorInferOneGrasp)->Unit(benchmark::kMillisecond);
+
+}  // namespace
