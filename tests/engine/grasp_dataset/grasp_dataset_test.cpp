@@ -208,3 +208,27 @@ TEST(GraspDataset, MeanFrameAveragesAllFrames) {
 
 }  // namespace
 }  // namespace tactus
+
+namespace tactus {
+namespace {
+
+TEST(GraspDataset, ReadsTheCheckedInVersion1Example) {
+  // tests/data/localization/tape_3_grasps_v1.jsonl, written by `localize synth --tool tape
+  // --count 3 --seed 1`, is kept as written so that format changes cannot silently break old
+  // files. Values checked here were read from it with Python's json module.
+  const io::GraspDataset d =
+      io::read_grasp_dataset(std::string(TACTUS_TEST_DATA_DIR) + "/localization/tape_3_grasps_v1.jsonl");
+  EXPECT_EQ(d.object, "tape");
+  EXPECT_EQ(d.symmetry_deg, 180.0);
+  EXPECT_EQ(d.source, "synthetic");
+  ASSERT_EQ(d.grasps.size(), 3u);
+  ASSERT_TRUE(d.grasps[0].true_pose.has_value());
+  EXPECT_EQ(d.grasps[0].true_pose->x_cm, -1.4377425000725537);
+  EXPECT_EQ(d.grasps[0].true_pose->angle_deg, -56.07038959743665);
+  EXPECT_EQ(d.grasps[1].frames[0].pressure.at(1, 3, 4), 9.038248227375899);
+  EXPECT_EQ(d.grasps[0].frames[0].pressure.pad(0).maxCoeff(), 19.874629162313493);
+  EXPECT_NEAR(d.layout->pads[1].cell_centers_m(0, 0), -0.065, 1e-15);
+}
+
+}  // namespace
+}  // namespace tactus
