@@ -1,7 +1,5 @@
 #include "engine/tasks/scrape_demo.hpp"
 
-#include <btBulletDynamicsCommon.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -23,12 +21,10 @@ double min_jerk(double s) {
 double touching_hand_height_m(const world::World& world) {
   const world::SimBody* tool = world.held_object();
   if (tool == nullptr) throw InputError("the scraping task needs a tool held in the hand (scene has no in_hand object)");
-  btVector3 lo, hi;
-  tool->body->getAabb(lo, hi);
   const Eigen::Vector3d hand = world.gripper().hand_pose().translation();
-  const double below = hand.z() - (lo.z() + world::kCollisionMargin);
-  const double surface = world.surface_height_m(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()));
-  return surface + below;
+  const double below = hand.z() - tool->lowest_z_m();
+  const Eigen::Vector3d at = tool->frame_pose().translation();
+  return world.surface_height_m(at.x(), at.y()) + below;
 }
 
 ScrapeDemonstration::ScrapeDemonstration(const world::World& world, const ScrapeScript& s, Rng& rng) {

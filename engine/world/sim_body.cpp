@@ -2,6 +2,8 @@
 
 #include <LinearMath/btConvexHullComputer.h>
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "engine/world/bullet_util.hpp"
@@ -16,6 +18,36 @@ Eigen::Isometry3d SimBody::com_pose() const { return to_eigen(body->getWorldTran
 Eigen::Vector3d SimBody::linear_velocity() const { return to_eigen(body->getLinearVelocity()); }
 Eigen::Vector3d SimBody::angular_velocity() const { return to_eigen(body->getAngularVelocity()); }
 double SimBody::mass_kg() const { return body->getInvMass() > 0 ? 1.0 / body->getInvMass() : 0.0; }
+
+double SimBody::lowest_z_m() const {
+  const Eigen::Isometry3d frame = frame_pose();
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& p : parts) {
+    const Eigen::Isometry3d pose = frame * p.pose;
+    const double cz = pose.translation().z();
+    const Eigen::Vector3d row_z = pose.linear().row(2).transpose();  // z of each part axis
+    double low = cz;
+    switch (p.shape) {
+      case PartShape::kBox:
+        low = cz - row_z.cwiseAbs().dot(p.half_extents_m);
+        break;
+      case PartShape::kSphere:
+        low = cz - p.radius_m;
+        break;
+      case PartShape::kCylinder:
+        low = cz - std::abs(row_z.x()) * 0.5 * p.length_m - p.radius_m * std::sqrt(std::max(0.0, 1.0 - row_z.x() * row_z.x()));
+        break;
+      case PartShape::kCapsule:
+        low = cz - std::abs(row_z.x()) * 0.5 * p.length_m - p.radius_m;
+        break;
+      case PartShape::kHull:
+        for (const auto& q : p.hull_points_m) low = std::min(low, (pose * q).z());
+        break;
+    }
+    lowest = std::min(lowest, low);
+  }
+  return lowest;
+}
 
 namespace {
 

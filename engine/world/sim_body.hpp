@@ -30,6 +30,8 @@ struct SimBody {
   [[nodiscard]] Eigen::Vector3d linear_velocity() const;
   [[nodiscard]] Eigen::Vector3d angular_velocity() const;
   [[nodiscard]] double mass_kg() const;
+  // Height of the body's lowest point (exact for every primitive, unlike Bullet's loose AABB).
+  [[nodiscard]] double lowest_z_m() const;
 };
 
 // Builds the Bullet compound shape and rigid body for `parts` (mass 0 for all parts = static),

@@ -1,0 +1,129 @@
+#include "engine/tasks/learning.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "algorithms/common/error.hpp"
+#include "algorithms/common/rng.hpp"
+#include "algorithms/learning/reps.hpp"
+
+namespace tactus::tasks {
+
+std::vector<EpisodeResult> run_episodes(const EpisodeRunner& runner, const Eigen::MatrixXd& thetas,
+                                        const std::vector<std::uint64_t>& seeds, int threads) {
+  const auto n = static_cast<std::size_t>(thetas.rows());
+  std::vector<EpisodeResult> results(n);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&]() {
+    for (std::size_t i = next++; i < n; i = next++) {
+      results[i] = runner.run(thetas.row(static_cast<Eigen::Index>(i)).transpose(), seeds[i]);
+    }
+  };
+  const int t = std::max(1, std::min<int>(threads, static_cast<int>(n)));
+  std::vector<std::thread> pool;
+  for (int k = 1; k < t; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  return results;
+}
+
+Eigen::VectorXd rewards_for_update(const std::vector<EpisodeResult>& results) {
+  double worst = std::numeric_limits<double>::infinity();
+  double sum = 0, sum2 = 0;
+  int ok = 0;
+  for (const auto& r : results) {
+    if (r.status != EpisodeStatus::kOk) continue;
+    worst = std::min(worst, r.reward);
+    sum += r.reward;
+    sum2 += r.reward * r.reward;
+    ++ok;
+  }
+  if (ok == 0) throw std::runtime_error("every episode of the set failed (" + results.front().message + ")");
+  const double mean = sum / ok;
+  const double sd = ok > 1 ? std::sqrt(std::max(0.0, (sum2 - ok * mean * mean) / (ok - 1))) : 0.0;
+  const double penalty = worst - std::max(1.0, sd);
+  Eigen::VectorXd out(static_cast<Eigen::Index>(results.size()));
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    out[static_cast<Eigen::Index>(i)] = results[i].status == EpisodeStatus::kOk ? results[i].reward : penalty;
+  }
+  return out;
+}
+
+namespace {
+
+std::uint64_t episode_seed(std::uint64_t seed, int run, int set, int episode) {
+  const Rng base(seed);
+  return base.split(static_cast<std::uint64_t>(run) * 1000003ULL + static_cast<std::uint64_t>(set) * 1009ULL +
+                    static_cast<std::uint64_t>(episode))
+             .next_u64() >>
+         1;
+}
+
+void mean_and_error(const std::vector<double>& v, double& mean, double& se) {
+  mean = 0;
+  for (double x : v) mean += x;
+  mean /= static_cast<double>(v.size());
+  double ss = 0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  se = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size())) : 0.0;
+}
+
+}  // namespace
+
+LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, const LearnOptions& o, std::uint64_t seed,
+                           const LearnProgress& progress) {
+  if (o.updates < 1 || o.episodes < 2 || o.runs < 1) throw InputError("learn: updates >= 1, episodes >= 2 and runs >= 1 are needed");
+  const auto t0 = std::chrono::steady_clock::now();
+  const EpisodeRunner runner(skill, scene, o.episode);
+  const int n = skill.feedback_size();
+  LearnResult result;
+  result.sets.resize(static_cast<std::size_t>(o.updates + 1));
+  for (int s = 0; s <= o.updates; ++s) result.sets[static_cast<std::size_t>(s)].set = s;
+  std::vector<double> zero_means;
+  for (int run = 0; run < o.runs; ++run) {
+    learning::GaussianPolicy policy = learning::GaussianPolicy::isotropic(Eigen::VectorXd::Zero(n), o.initial_sigma);
+    Rng rng = Rng(seed).split(0xF00D + static_cast<std::uint64_t>(run));
+    for (int set = 0; set <= o.updates; ++set) {
+      const Eigen::MatrixXd thetas = policy.sample(o.episodes, rng);
+      std::vector<std::uint64_t> seeds;
+      for (int e = 0; e < o.episodes; ++e) seeds.push_back(episode_seed(seed, run, set, e));
+      const auto results = run_episodes(runner, thetas, seeds, o.threads);
+      SetStats& stats = result.sets[static_cast<std::size_t>(set)];
+      double sum = 0;
+      for (const auto& r : results) {
+        sum += r.status == EpisodeStatus::kOk ? r.reward : 0.0;
+        stats.failed += r.status == EpisodeStatus::kOk ? 0 : 1;
+        result.simulated_s += r.simulated_s;
+      }
+      const Eigen::VectorXd rewards = rewards_for_update(results);
+      stats.run_mean.push_back(rewards.mean());
+      (void)sum;
+      result.episodes_run += o.episodes;
+      if (set < o.updates) {
+        learning::RepsOptions ro;
+        ro.epsilon = o.epsilon;
+        const learning::RepsUpdate up = learning::reps_update(thetas, rewards, ro);
+        stats.kl.push_back(up.kl);
+        policy = up.policy();
+      }
+      if (progress) progress(run, set, stats);
+    }
+    result.final_mean.push_back(policy.mean());
+    // Baseline on the first set's seeds: the demonstrated movement without feedback.
+    std::vector<std::uint64_t> seeds;
+    for (int e = 0; e < o.episodes; ++e) seeds.push_back(episode_seed(seed, run, 0, e));
+    const auto zero = run_episodes(runner, Eigen::MatrixXd::Zero(o.episodes, n), seeds, o.threads);
+    zero_means.push_back(rewards_for_update(zero).mean());
+    result.episodes_run += o.episodes;
+  }
+  for (auto& s : result.sets) mean_and_error(s.run_mean, s.mean, s.standard_error);
+  mean_and_error(zero_means, result.zero_feedback_mean, result.zero_feedback_standard_error);
+  result.final_mean_over_runs = Eigen::VectorXd::Zero(n);
+  for (const auto& m : result.final_mean) result.final_mean_over_runs += m / static_cast<double>(o.runs);
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace tactus::tasks
