@@ -206,6 +206,10 @@ std::string help_text(const CommandSpec& spec) {
 
 namespace {
 
+// File names and CSV column names need not be UTF-8; JSON must be, and nlohmann throws on
+// anything else: such bytes are printed as U+FFFD instead.
+std::string dump(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
 bool is_scalar_list(const Json& j) {
   if (!j.is_array()) return false;
   for (const auto& e : j) {
@@ -231,9 +235,9 @@ void render_text(const Json& j, int indent, std::ostream& out) {
         render_text(v, indent + 2, out);
       } else if (is_matrix(v)) {
         out << pad << k << ":\n";
-        for (const auto& row : v) out << pad << "  " << row.dump() << "\n";
+        for (const auto& row : v) out << pad << "  " << dump(row) << "\n";
       } else {
-        out << pad << k << ": " << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
+        out << pad << k << ": " << (v.is_string() ? v.get<std::string>() : dump(v)) << "\n";
       }
     }
   } else if (j.is_array()) {
@@ -242,11 +246,11 @@ void render_text(const Json& j, int indent, std::ostream& out) {
         out << pad << "-\n";
         render_text(e, indent + 2, out);
       } else {
-        out << pad << "- " << (e.is_string() ? e.get<std::string>() : e.dump()) << "\n";
+        out << pad << "- " << (e.is_string() ? e.get<std::string>() : dump(e)) << "\n";
       }
     }
   } else {
-    out << pad << (j.is_string() ? j.get<std::string>() : j.dump()) << "\n";
+    out << pad << (j.is_string() ? j.get<std::string>() : dump(j)) << "\n";
   }
 }
 
@@ -254,7 +258,7 @@ void render_text(const Json& j, int indent, std::ostream& out) {
 
 void print_result(const Json& result, bool as_json) {
   if (as_json) {
-    std::cout << result.dump() << "\n";
+    std::cout << dump(result) << "\n";
   } else {
     render_text(result, 0, std::cout);
   }

@@ -30,6 +30,40 @@ std::vector<std::string> split_fields(std::string_view line) {
   return out;
 }
 
+// Strict UTF-8 (no overlong forms, surrogates or code points above U+10FFFF): names end up in
+// JSON (model files, --json output), which cannot hold anything else.
+bool valid_utf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int n = 0;
+    unsigned cp = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      n = 1, cp = c & 0x1Fu;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      n = 2, cp = c & 0x0Fu;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      n = 3, cp = c & 0x07u;
+    } else {
+      return false;
+    }
+    if (i + static_cast<std::size_t>(n) >= s.size()) return false;  // cut short
+    for (int k = 1; k <= n; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
+      if ((d & 0xC0u) != 0x80u) return false;
+      cp = (cp << 6) | (d & 0x3Fu);
+    }
+    if ((n == 2 && (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF))) || (n == 3 && (cp < 0x10000 || cp > 0x10FFFF))) {
+      return false;
+    }
+    i += static_cast<std::size_t>(n) + 1;
+  }
+  return true;
+}
+
 }  // namespace
 
 int CsvTable::column(const std::string& name) const {
@@ -72,6 +106,10 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
         if (fields[i].empty()) {
           throw InputError(source + ":" + std::to_string(line_no) + ": header column " +
                            std::to_string(i + 1) + " has no name");
+        }
+        if (!valid_utf8(fields[i])) {
+          throw InputError(source + ":" + std::to_string(line_no) + ": header column " +
+                           std::to_string(i + 1) + " is not valid UTF-8 text (save the file as UTF-8)");
         }
       }
       table.header = std::move(fields);
