@@ -9,6 +9,8 @@ const std::vector<Command>& all_commands() {
       calibrate_command(),
       teach_command(),
       grasps_command(),
+      skill_build_command(),
+      learn_command(),
       bench_command(),
       similarity_command(),
       pca_command(),

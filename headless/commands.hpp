@@ -9,6 +9,8 @@ Command grasp_command();
 Command calibrate_command();
 Command teach_command();
 Command grasps_command();
+Command skill_build_command();
+Command learn_command();
 Command bench_command();
 Command similarity_command();  // cmd_similarity.cpp: tactile kernel similarity matrix
 Command pca_command();         // cmd_pca.cpp: PCA of tactile frames

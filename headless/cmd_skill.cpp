@@ -1,0 +1,73 @@
+#include <filesystem>
+
+#include "algorithms/common/error.hpp"
+#include "engine/io/recording.hpp"
+#include "engine/io/skill_json.hpp"
+#include "headless/commands.hpp"
+#include "headless/skill_figures.hpp"
+
+namespace tactus::cli {
+
+Command skill_build_command() {
+  CommandSpec spec{
+      "skill build",
+      "build a skill from demonstrations: alignment, PCA, phases, motion and sensory DMPs",
+      "Reads every recording (*.jsonl) of DIR, aligns the frames with the first demonstration's in-hand\n"
+      "pose, fits the principal components of the aligned frames, splits the movement into phases by\n"
+      "spectral clustering of their kernel similarity, and fits the motion DMPs (the hand's x, y, z as\n"
+      "the teacher commanded them) and the sensory DMPs (the normalized component scores) on the same\n"
+      "frame times. The skill file (JSON) holds all of it and the feedback structure (components x phases\n"
+      "x 3 weights). Figures: SKILL's folder gets <name>_fig3_1.png and <name>_fig3_2.png.",
+      {{"--demos", "DIR", "folder of recordings (tactus-headless teach --out DIR)"},
+       {"--out", "SKILL", "skill file to write (atomically)"},
+       {"--components", "K", "principal components fed back, 1 .. 8 (default 2)"},
+       {"--phases", "S", "action phases, 1 .. 6 (default 3)"},
+       {"--kernels", "M", "kernels per DMP, 5 .. 200 (default 50)"},
+       {"--align", "true-pose|none", "how frames are aligned (default true-pose: the simulator's in-hand pose)"},
+       {"--no-figures", "", "do not write the figures"},
+       {"--seed", "N", "seed of the clustering (default 0)"},
+       {"--json", "", "print one JSON object"}}};
+  return {spec, [](const Args& args) {
+            const std::filesystem::path dir = args.text("--demos");
+            const std::filesystem::path out = args.text("--out");
+            tasks::SkillBuildOptions o;
+            o.components = static_cast<int>(args.integer_or("--components", 2, 1, 8));
+            o.phases = static_cast<int>(args.integer_or("--phases", 3, 1, 6));
+            o.kernels = static_cast<int>(args.integer_or("--kernels", 50, 5, 200));
+            o.alignment = tasks::alignment_from_name(args.choice_or("--align", {"true-pose", "none"}, "true-pose"));
+            o.seed = args.seed();
+            std::vector<io::Recording> demos;
+            std::vector<std::string> names;
+            for (const auto& f : io::recording_files(dir)) {
+              demos.push_back(io::read_recording(f));
+              names.push_back(f.string());
+            }
+            tasks::SkillBuildReport report;
+            const tasks::Skill skill = tasks::build_skill(demos, names, o, &report);
+            io::save_skill(out, skill);
+            Json j;
+            j["skill"] = out.string();
+            j["demonstrations"] = names.size();
+            j["frames"] = report.clusters.size();
+            j["components"] = skill.components();
+            Json ratio = Json::array();
+            for (int c = 0; c < skill.components(); ++c) ratio.push_back(skill.pca.explained_variance_ratio()[c]);
+            j["explained_variance_ratio"] = ratio;
+            j["phase_boundaries_normalized"] = skill.phase_summary.boundaries_normalized;
+            Json per_demo = Json::array();
+            for (const auto& b : skill.phase_summary.demo_boundaries_s) per_demo.push_back(b);
+            j["phase_boundaries_s"] = per_demo;
+            j["feedback_weights"] = skill.feedback_size();
+            if (!args.has("--no-figures")) {
+              const auto base = out.parent_path() / out.stem();
+              const auto f31 = base.string() + "_fig3_1.png", f32 = base.string() + "_fig3_2.png";
+              write_component_figure(f31, skill, report);
+              write_phase_figure(f32, skill, report);
+              j["figures"] = {f31, f32};
+            }
+            print_result(j, args.has("--json"));
+            return 0;
+          }};
+}
+
+}  // namespace tactus::cli
