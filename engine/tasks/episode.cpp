@@ -69,9 +69,10 @@ EpisodeResult EpisodeRunner::run(const Eigen::VectorXd& theta, std::uint64_t see
   const double duration = skill_.motion.demo_duration_s();
   const double frame_dt = sensor.frame_period_s();
 
-  Eigen::VectorXd aligned(sensor.layout()->total_cells()), sensed(k), deviation(k);
+  Eigen::VectorXd aligned(sensor.layout()->total_cells()), sensed(k), raw(k), deviation(k);
   // Before the first frame the hand feels what it felt at the start of the demonstrations.
   sensed = state.desired_sensation;
+  const double smoothing = options_.sensed_filter_s > 0 ? 1.0 - std::exp(-frame_dt / options_.sensed_filter_s) : 1.0;
   EpisodeResult result;
   EpisodeTrace& tr = result.trace;
   const auto frames_expected = static_cast<Eigen::Index>(std::ceil((duration + options_.extra_s) / frame_dt)) + 2;
@@ -84,7 +85,8 @@ EpisodeResult EpisodeRunner::run(const Eigen::VectorXd& theta, std::uint64_t see
   double squared_deviation_time = 0.0;
   sensor.add_listener([&](const sensors::TactileFrame& f) {
     warper.warp(f.pressure.pressure_kpa, motion, aligned);
-    sensed_components(skill_, aligned, sensed);
+    sensed_components(skill_, aligned, raw);
+    sensed += smoothing * (raw - sensed);
     deviation = sensed - state.desired_sensation;
     squared_deviation_time += deviation.squaredNorm() * frame_dt;
     if (keep_trace && result.frames < frames_expected) {

@@ -6,8 +6,9 @@
 // number of threads with results identical to a serial run.
 //
 // Reward (higher is better): R = -(1/T) sum over frames of ||y_k - y_bar(t_k)||^2 * dt_frame, with y
-// the sensed and y_bar the desired components in units of their spread over the demonstrations
-// (Skill::component_scale), T the skill's duration: the mean squared deviation per unit time.
+// the sensed (low-pass filtered) and y_bar the desired components in units of their spread over the
+// demonstrations (Skill::component_scale), T the skill's duration: the mean squared deviation per
+// unit time.
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
@@ -27,6 +28,10 @@ std::string episode_status_name(EpisodeStatus s);
 
 struct EpisodeOptions {
   double extra_s = 0.2;             // run on after the movement's duration
+  // First-order low-pass on the sensed components (time constant): cells at the 1.8 kPa detection
+  // threshold flicker between 0 and 1.8 kPa from frame to frame, and the desired trajectory is
+  // smoothed likewise when the skill is built. 0 feeds the raw scores back.
+  double sensed_filter_s = 0.05;
   double max_speed_mps = 5.0;       // a body faster than this has diverged
   double max_slip_m = 0.05;         // the tool moved this far in the hand: lost
 };

@@ -253,6 +253,20 @@ std::vector<double> World::state_vector() const {
   return s;
 }
 
+SimBody& World::add_kinematic_body(std::string name, std::vector<scene::ObjectPart> parts,
+                                   const Eigen::Isometry3d& frame_pose, double friction) {
+  for (auto& p : parts) p.mass_kg = 0.0;  // kinematic: infinite mass
+  auto body = make_body(std::move(name), BodyKind::kStatic, std::move(parts), frame_pose, friction);
+  body->body->setCollisionFlags(body->body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  body->body->setActivationState(DISABLE_DEACTIVATION);
+  return add_body(std::move(body));
+}
+
+void World::set_kinematic_pose(SimBody& body, const Eigen::Isometry3d& frame_pose) {
+  // Bullet reads kinematic bodies' poses from their motion state and derives their velocity.
+  body.motion_state->setWorldTransform(to_bt(frame_pose * body.frame_in_com.inverse()));
+}
+
 int World::add_step_listener(std::function<void(World&)> listener) {
   listeners_.emplace_back(next_listener_id_, std::move(listener));
   return next_listener_id_++;

@@ -63,6 +63,13 @@ class World {
   // preload does; used by scenes with in_hand objects and by grasp experiments.
   void grip_in_hand(SimBody& object, const scene::InHandPose& pose);
 
+  // A body moved by the program, not by forces (a pusher, a probe): it pushes dynamic bodies and
+  // is not pushed back. Move it with set_kinematic_pose before each step; its velocity follows
+  // from the poses.
+  SimBody& add_kinematic_body(std::string name, std::vector<scene::ObjectPart> parts, const Eigen::Isometry3d& frame_pose,
+                              double friction);
+  void set_kinematic_pose(SimBody& body, const Eigen::Isometry3d& frame_pose);
+
   // Positions, orientations and velocities of every dynamic body, for determinism checks.
   [[nodiscard]] std::vector<double> state_vector() const;
 

@@ -1,0 +1,134 @@
+// The scraping task end to end: demonstrations -> skill -> closed-loop episodes -> learning.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "algorithms/common/error.hpp"
+#include "engine/io/recording.hpp"
+#include "engine/io/skill_json.hpp"
+#include "engine/tasks/demonstration.hpp"
+#include "engine/tasks/episode.hpp"
+#include "engine/tasks/learning.hpp"
+#include "engine/tasks/skill.hpp"
+
+namespace tactus {
+namespace {
+
+class Scraping : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::filesystem::temp_directory_path() / ("tactus_scraping_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+    const auto scene = scene::load_scene("scrape");
+    std::vector<io::Recording> demos;
+    std::vector<std::string> names;
+    for (int i = 0; i < 4; ++i) {
+      const auto path = dir_ / ("demo_" + std::to_string(i) + ".jsonl");
+      summaries_.push_back(tasks::record_scrape_demonstration(scene, tasks::ScrapeScript{}, 100 + i, path));
+      demos.push_back(io::read_recording(path));
+      names.push_back(path.string());
+    }
+    report_ = new tasks::SkillBuildReport;
+    skill_ = new tasks::Skill(tasks::build_skill(demos, names, {}, report_));
+  }
+  static void TearDownTestSuite() {
+    delete skill_;
+    delete report_;
+    std::filesystem::remove_all(dir_);
+  }
+  static std::filesystem::path dir_;
+  static std::vector<tasks::DemonstrationSummary> summaries_;
+  static tasks::Skill* skill_;
+  static tasks::SkillBuildReport* report_;
+};
+std::filesystem::path Scraping::dir_;
+std::vector<tasks::DemonstrationSummary> Scraping::summaries_;
+tasks::Skill* Scraping::skill_ = nullptr;
+tasks::SkillBuildReport* Scraping::report_ = nullptr;
+
+TEST_F(Scraping, SkillFindsDownScrapeAndBackInOrder) {
+  const auto& s = *skill_;
+  ASSERT_EQ(s.phase_count(), 3);
+  ASSERT_EQ(s.feedback_size(), 18);
+  int matched = 0;
+  for (std::size_t d = 0; d < summaries_.size(); ++d) {
+    const auto& b = s.phase_summary.demo_boundaries_s[d];
+    ASSERT_EQ(b.size(), 4u);
+    EXPECT_LT(b[1], b[2]);
+    // Contact begins a little before the scripted end of the approach (the target goes below the
+    // touching height) and ends shortly after the scripted end of the stroke.
+    const bool down = std::abs(b[1] - summaries_[d].approach_end_s) < 0.7;
+    const bool back = std::abs(b[2] - summaries_[d].scrape_end_s) < 0.7;
+    matched += (down && back) ? 1 : 0;
+  }
+  EXPECT_GE(matched, 3) << "demonstrations whose phases match the script";
+  // Kernels follow the phases in time order.
+  EXPECT_EQ(s.phases.phase_of(0), 0);
+  EXPECT_EQ(s.phases.phase_of(s.phases.kernels() - 1), 2);
+  for (Eigen::Index i = 1; i < s.phases.kernels(); ++i) EXPECT_GE(s.phases.phase_of(i), s.phases.phase_of(i - 1));
+  // The first component carries most of what changes when the blade touches the table.
+  EXPECT_GT(s.pca.explained_variance_ratio()[0], 0.3);
+}
+
+TEST_F(Scraping, ZeroFeedbackOnThePlainTableReproducesTheDemonstratedSensation) {
+  const tasks::EpisodeRunner plain(*skill_, scene::load_scene("scrape"));
+  const tasks::EpisodeRunner elevated(*skill_, scene::load_scene("scrape-elevated"));
+  const auto a = plain.run(Eigen::VectorXd::Zero(18), 7, true);
+  const auto b = elevated.run(Eigen::VectorXd::Zero(18), 7);
+  ASSERT_EQ(a.status, tasks::EpisodeStatus::kOk) << a.message;
+  EXPECT_GT(a.reward, -3.0);
+  EXPECT_LT(b.reward, 3.0 * a.reward);  // the higher table is felt
+  // Sensed and desired first component move together over the episode.
+  const Eigen::VectorXd y = a.trace.sensed.row(0).transpose(), yb = a.trace.desired.row(0).transpose();
+  const Eigen::VectorXd yc = y.array() - y.mean(), ybc = yb.array() - yb.mean();
+  EXPECT_GT(yc.dot(ybc) / (yc.norm() * ybc.norm()), 0.7);
+}
+
+TEST_F(Scraping, LearningBeatsZeroFeedbackOnTheElevatedTable) {
+  tasks::LearnOptions o;
+  o.updates = 4;
+  o.episodes = 10;
+  o.runs = 1;
+  o.threads = 2;
+  o.initial_sigma = 2.0;
+  const auto r = tasks::learn_feedback(*skill_, scene::load_scene("scrape-elevated"), o, 11);
+  ASSERT_EQ(r.sets.size(), 5u);
+  EXPECT_GT(r.sets.back().mean, r.zero_feedback_mean);
+  EXPECT_GT(r.sets.back().mean, r.sets.front().mean);
+}
+
+TEST_F(Scraping, LearningGivesTheSameBytesOnOneOrTwoThreads) {
+  tasks::LearnOptions o;
+  o.updates = 1;
+  o.episodes = 4;
+  o.runs = 1;
+  o.threads = 1;
+  const auto scene = scene::load_scene("scrape-ramp");
+  const auto a = tasks::learn_feedback(*skill_, scene, o, 5);
+  o.threads = 2;
+  const auto b = tasks::learn_feedback(*skill_, scene, o, 5);
+  ASSERT_EQ(a.sets.size(), b.sets.size());
+  for (std::size_t s = 0; s < a.sets.size(); ++s) EXPECT_EQ(a.sets[s].run_mean, b.sets[s].run_mean);
+  EXPECT_EQ(a.final_mean_over_runs, b.final_mean_over_runs);
+}
+
+TEST_F(Scraping, SkillFileRoundTrips) {
+  tasks::Skill learned = *skill_;
+  learned.feedback_theta = Eigen::VectorXd::LinSpaced(18, -1.0, 1.0);
+  const auto path = dir_ / "skill.json";
+  io::save_skill(path, learned);
+  const tasks::Skill back = io::load_skill(path);
+  EXPECT_EQ(io::skill_to_json(back).dump(), io::skill_to_json(learned).dump());
+  EXPECT_EQ(back.feedback_theta, learned.feedback_theta);
+}
+
+TEST_F(Scraping, EpisodeRejectsBadInput) {
+  const tasks::EpisodeRunner runner(*skill_, scene::load_scene("scrape"));
+  EXPECT_THROW((void)runner.run(Eigen::VectorXd::Zero(5), 1), InputError);  // 18 weights expected
+  scene::SceneSpec empty_hand = scene::load_scene("scrape");
+  empty_hand.objects.clear();
+  EXPECT_THROW(tasks::EpisodeRunner(*skill_, empty_hand), InputError);
+}
+
+}  // namespace
+}  // namespace tactus
