@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <future>
@@ -29,6 +30,11 @@
 namespace tactus::app {
 
 namespace {
+
+// SIGTERM / SIGINT end the app like closing the window: the last frame's screenshot and the
+// summary are still written.
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
 
 using Json = nlohmann::ordered_json;
 using SteadyClock = std::chrono::steady_clock;
@@ -95,6 +101,8 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
     return 2;
   }
   if (o.paused) studio->session().set_running(false);
+  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGINT, on_stop_signal);
 
   std::unique_ptr<GlfwWindow> window;
   try {
@@ -157,7 +165,7 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
     std::vector<KeyPress> keys = window->take_key_presses();
     real_key_presses += static_cast<long long>(keys.size());
     std::vector<std::string> shots;
-    bool quit = window->should_close();
+    bool quit = window->should_close() || g_stop_signal != 0;
     if (script) {
       ScriptOutput out;
       try {
@@ -271,6 +279,7 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
       Json st;
       st["scene"] = studio->session().spec().name;
       st["window"] = {win.x(), win.y()};
+      st["window_pos"] = {window->window_position().x(), window->window_position().y()};
       st["framebuffer"] = {fb.x(), fb.y()};
       st["viewport"] = {layout.viewport.x, layout.viewport.y, layout.viewport.width, layout.viewport.height};
       st["gripper_px"] = px_json(resolve_anchor(*studio, "gripper"));

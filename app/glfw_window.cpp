@@ -136,6 +136,12 @@ Eigen::Vector2i GlfwWindow::window_size() const {
   return {w, h};
 }
 
+Eigen::Vector2i GlfwWindow::window_position() const {
+  int x = 0, y = 0;
+  glfwGetWindowPos(window_, &x, &y);
+  return {x, y};
+}
+
 Eigen::Vector2i GlfwWindow::framebuffer_size() const {
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);

@@ -26,6 +26,7 @@ class GlfwWindow {
   [[nodiscard]] PointerState pointer();     // cursor, buttons, modifiers; wheel since the last call
   std::vector<KeyPress> take_key_presses();  // since the last call
   [[nodiscard]] Eigen::Vector2i window_size() const;
+  [[nodiscard]] Eigen::Vector2i window_position() const;  // on the screen (root window)
   [[nodiscard]] Eigen::Vector2i framebuffer_size() const;
   [[nodiscard]] GLFWwindow* handle() const { return window_; }
   [[nodiscard]] std::string gl_renderer() const;

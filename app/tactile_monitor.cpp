@@ -121,8 +121,8 @@ double surface_contact_force_n(const world::World& world) {
   int n_movers = 0;
   const Eigen::Vector3d hand = world.gripper().hand_pose().translation();
   for (const auto& b : world.bodies()) {
-    if (b->kind == world::BodyKind::kStatic) {
-      if (b->name != "floor" && n_surfaces < 8) surfaces[n_surfaces++] = b->body.get();
+    if (b->kind == world::BodyKind::kStatic) {  // scenery; kinematic pushers are neither surface nor hand
+      if (!b->body->isKinematicObject() && b->name != "floor" && n_surfaces < 8) surfaces[n_surfaces++] = b->body.get();
     } else if (b->kind == world::BodyKind::kObject && (b->frame_pose().translation() - hand).norm() > 0.15) {
       continue;  // a tool lying elsewhere is not the hand's contact
     } else if (n_movers < 16) {

@@ -4,17 +4,18 @@
 # table, holds, lets go, and leaves a summary (JSON), a status file and a screenshot in OUTDIR.
 #
 #   scripts/studio-smoke.sh APP OUTDIR            # needs a display; without one, run it as
-#   xvfb-run -a -s "-screen 0 1280x800x24" scripts/studio-smoke.sh build/studio/tactus /tmp/smoke
+#   scripts/with-xvfb.sh scripts/studio-smoke.sh build/studio/tactus /tmp/smoke
+#   (or under xvfb-run -a -s "-screen 0 1280x800x24")
 #
 # The checks are made by tests/app/smoke (or by hand: see OUTDIR/summary.json).
 set -euo pipefail
 app=${1:?usage: studio-smoke.sh APP OUTDIR}
 out=${2:?usage: studio-smoke.sh APP OUTDIR}
-seconds=${SMOKE_SECONDS:-9}
+limit=${SMOKE_SECONDS:-120}   # the app's own time limit, in case this script dies
 mkdir -p "$out"
 rm -f "$out/status.json" "$out/summary.json" "$out/screenshot.png"
 
-"$app" --scene scrape --seconds "$seconds" --status "$out/status.json" --summary "$out/summary.json" \
+"$app" --scene scrape --seconds "$limit" --status "$out/status.json" --summary "$out/summary.json" \
   --screenshot "$out/screenshot.png" &
 pid=$!
 trap 'kill "$pid" 2>/dev/null || true' EXIT
@@ -25,27 +26,31 @@ for _ in $(seq 1 400); do
   sleep 0.05
 done
 [ -s "$out/status.json" ] || { echo "studio-smoke: no status file after 20 s" >&2; exit 1; }
-# The status file is one line of JSON: "gripper_px":[X,Y]
+# The status file is one line of JSON: "window_pos":[X,Y], "gripper_px":[X,Y] (window pixels).
 read -r gx gy < <(sed -n 's/.*"gripper_px":\[\([0-9-]*\),\([0-9-]*\)\].*/\1 \2/p' "$out/status.json")
+read -r wx wy < <(sed -n 's/.*"window_pos":\[\([0-9-]*\),\([0-9-]*\)\].*/\1 \2/p' "$out/status.json")
 [ -n "${gx:-}" ] || { echo "studio-smoke: gripper not on screen: $(cat "$out/status.json")" >&2; exit 1; }
-wid=$(xdotool search --sync --name "Tactus studio" | head -n 1)
-echo "studio-smoke: window $wid, gripper at pixel $gx,$gy"
+# Screen coordinates: the window's position plus the pixel in the window.
+x=$((wx + gx))
+y=$((wy + gy))
+echo "studio-smoke: display $DISPLAY, window at $wx,$wy, gripper at window pixel $gx,$gy"
 
-xdotool mousemove --window "$wid" "$gx" "$gy"
-sleep 0.3
-xdotool mousedown 1
-sleep 0.1
-for i in $(seq 1 44); do  # 220 px down over about 2 s
-  xdotool mousemove --window "$wid" "$gx" $((gy + 5 * i))
-  sleep 0.045
-done
-sleep 2.0   # hold the tool pressed on the table
-xdotool mouseup 1
-sleep 0.5
-xdotool key F1      # open the help overlay ...
-sleep 0.3
-xdotool key Escape  # ... and close it again: the summary counts the key presses
-
+# One xdotool process for the whole drag (starting a process per motion is slow on a loaded
+# machine): press on the gripper, 220 px down in 44 steps over about 2 s, hold 2 s, let go.
+drag=(mousemove "$x" "$y" sleep 0.3 mousedown 1 sleep 0.1)
+for i in $(seq 1 44); do drag+=(mousemove "$x" $((y + 5 * i)) sleep 0.045); done
+drag+=(sleep 2.0 mouseup 1 sleep 0.5)
+xdotool "${drag[@]}"
+# Keys: a bare Xvfb has no window manager; focus the window, then send the keys to it.
+wid=$(xdotool search --all --pid "$pid" --name "Tactus studio" | head -n 1 || true)
+if [ -n "$wid" ]; then
+  xdotool windowfocus "$wid" 2> /dev/null || true
+  xdotool key --window "$wid" F1 sleep 0.3 key --window "$wid" Escape sleep 0.3  # help on, help off
+else
+  echo "studio-smoke: window not found for the keys" >&2
+fi
+# End the app the way a person's kill would: SIGTERM; it still writes its screenshot and summary.
+kill -TERM "$pid"
 wait "$pid"
 status=$?
 trap - EXIT

@@ -147,6 +147,12 @@ Eigen::Matrix4d planar_shadow(const Eigen::Vector3d& light, double h) {
   return m;
 }
 
+// Table, floor, elevation, ramp: static and not moved by the program (kinematic pushers are static
+// bodies too, but they move and cast shadows).
+bool is_scenery(const world::SimBody& b) {
+  return b.kind == world::BodyKind::kStatic && !b.body->isKinematicObject();
+}
+
 Eigen::Vector3f brighten(const Eigen::Vector3f& c, float amount) {
   return (c + amount * (Eigen::Vector3f::Ones() - c)).cwiseMin(1.0f);
 }
@@ -380,16 +386,16 @@ void SceneRenderer::draw(const world::World& world, const OrbitCamera& camera, c
   std::vector<const world::SimBody*>& order = r.order;
   order.clear();
   for (const auto& b : world.bodies()) {
-    if (b->kind != world::BodyKind::kStatic) order.push_back(b.get());
+    if (!is_scenery(*b)) order.push_back(b.get());
   }
   for (const auto& b : world.bodies()) {
-    if (b->kind == world::BodyKind::kStatic && b->name != "floor") order.push_back(b.get());
+    if (is_scenery(*b) && b->name != "floor") order.push_back(b.get());
   }
   for (const auto& b : world.bodies()) {
-    if (b->kind == world::BodyKind::kStatic && b->name == "floor") order.push_back(b.get());
+    if (is_scenery(*b) && b->name == "floor") order.push_back(b.get());
   }
   for (const world::SimBody* body : order) {
-    const bool receiver = body->kind == world::BodyKind::kStatic && body->name != "floor";
+    const bool receiver = is_scenery(*body) && body->name != "floor";
     glStencilFunc(GL_ALWAYS, receiver ? 1 : 0, 0xFF);
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     const bool gripper_part = body->kind == world::BodyKind::kPalm || body->kind == world::BodyKind::kJaw;
@@ -432,7 +438,7 @@ void SceneRenderer::draw(const world::World& world, const OrbitCamera& camera, c
       glStencilFunc(GL_EQUAL, 1, 0xFF);
       glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
       for (const auto& body : world.bodies()) {
-        if (body->kind == world::BodyKind::kStatic) continue;
+        if (is_scenery(*body)) continue;
         const Eigen::Isometry3d frame_pose = body->frame_pose();
         for (const auto& part : body->parts) {
           r.draw_part(part, frame_pose * part.pose, Eigen::Vector3f(0.05f, 0.05f, 0.08f), 0.35f, &shadow);

@@ -1,4 +1,4 @@
-// End-to-end: the real `tactus` binary under xvfb-run, driven by real X mouse events (xdotool,
+// End-to-end: the real `tactus` binary on a private Xvfb (scripts/with-xvfb.sh), driven by real X mouse events (xdotool,
 // scripts/studio-smoke.sh) and by an input script. The gripper is dragged down until the held
 // spatula presses on the table; the app's exit summary must show the drag, the contact and the
 // tactile signals, and its screenshot must show a scene (not a blank window). Frame rate and
@@ -29,10 +29,9 @@ int shell(const std::string& cmd) {
 
 bool have(const char* program) { return shell(std::string("command -v ") + program + " > /dev/null 2>&1") == 0; }
 
-std::string xvfb_run() {
-  // A distinct starting display per process, so parallel test runs do not race for one.
-  return "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 400) + " -s '-screen 0 1280x800x24' ";
-}
+// A private Xvfb (1280 x 800) whose display number the server picks itself: parallel test runs, and
+// other people's xvfb-run, never share a display with this one.
+std::string with_xvfb() { return (kSource / "scripts" / "with-xvfb.sh").string() + " "; }
 
 class StudioSmoke : public ::testing::Test {
  protected:
@@ -95,8 +94,8 @@ TEST(StudioCli, BadInputExitsWith2BeforeOpeningAWindow) {
 }
 
 TEST_F(StudioSmoke, XdotoolDragsTheGripperIntoTheTable) {
-  if (!have("xvfb-run") || !have("xdotool")) GTEST_SKIP() << "needs xvfb-run and xdotool";
-  const std::string cmd = xvfb_run() + (kSource / "scripts" / "studio-smoke.sh").string() + " " + TACTUS_APP_BIN +
+  if (!have("Xvfb") || !have("xdotool")) GTEST_SKIP() << "needs Xvfb and xdotool";
+  const std::string cmd = with_xvfb() + (kSource / "scripts" / "studio-smoke.sh").string() + " " + TACTUS_APP_BIN +
                           " " + dir_.string() + " > " + (dir_ / "log.txt").string() + " 2>&1";
   ASSERT_EQ(shell(cmd), 0) << "see " << dir_ / "log.txt";
   const auto s = summary();
@@ -109,9 +108,9 @@ TEST_F(StudioSmoke, XdotoolDragsTheGripperIntoTheTable) {
 }
 
 TEST_F(StudioSmoke, InputScriptDragsTheGripperIntoTheTable) {
-  if (!have("xvfb-run")) GTEST_SKIP() << "needs xvfb-run";
+  if (!have("Xvfb")) GTEST_SKIP() << "needs Xvfb";
   const fs::path script = fs::path(TACTUS_TEST_DATA_DIR).parent_path() / "app" / "data" / "press_into_table.script";
-  const std::string cmd = xvfb_run() + TACTUS_APP_BIN + " --input-script " + script.string() + " --summary " +
+  const std::string cmd = with_xvfb() + TACTUS_APP_BIN + " --input-script " + script.string() + " --summary " +
                           (dir_ / "summary.json").string() + " --screenshot " + (dir_ / "screenshot.png").string() +
                           " > " + (dir_ / "log.txt").string() + " 2>&1";
   ASSERT_EQ(shell(cmd), 0) << "see " << dir_ / "log.txt";
