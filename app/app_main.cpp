@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -42,6 +43,14 @@ constexpr long long kStartupFrames = 10;  // shader compilation, first uploads: 
 
 double seconds_between(SteadyClock::time_point a, SteadyClock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
+}
+
+// CPU time of this process so far (all threads: the UI, llvmpipe's rasterizers, scene loading).
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 // Age of this process (since exec) from /proc, in seconds; nullopt where /proc is missing.
@@ -147,6 +156,8 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
   int exit_code = 0;
   long long real_key_presses = 0;          // from the window system (not the script)
   double behind_at_startup_s = 0.0;        // simulated time dropped during the first frames
+  double cpu_at_startup_s = 0.0;           // CPU time used by then
+  SteadyClock::time_point wall_at_startup{};
   // TACTUS_PROFILE=1: finish the GPU work after each stage, so the summary's phase times are real
   // (costs a little frame rate).
   const char* profile_env = std::getenv("TACTUS_PROFILE");
@@ -294,7 +305,11 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
       status_written = true;
     }
 
-    if (frame == kStartupFrames) behind_at_startup_s = studio->session().behind_s();
+    if (frame == kStartupFrames) {
+      behind_at_startup_s = studio->session().behind_s();
+      cpu_at_startup_s = cpu_seconds();
+      wall_at_startup = SteadyClock::now();
+    }
     FramePhases ph;
     ph.ui_s = seconds_between(ui_start, render_start) - physics_s;
     ph.physics_s = physics_s;
@@ -331,6 +346,11 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
     s["fps_mean"] = timer.mean_fps();
     s["frame_ms_p50"] = timer.percentile_ms(0.5);
     s["frame_ms_p95"] = timer.percentile_ms(0.95);
+    // CPU per frame after start-up (all threads of this process; the X server's copy is not in it):
+    // a figure that does not depend on how busy the machine is.
+    const long long steady_frames = timer.frames() - kStartupFrames - 1;
+    s["cpu_ms_per_frame"] = steady_frames > 0 ? 1000.0 * (cpu_seconds() - cpu_at_startup_s) / static_cast<double>(steady_frames) : 0.0;
+    s["cpu_cores_used"] = steady_frames > 0 ? (cpu_seconds() - cpu_at_startup_s) / seconds_between(wall_at_startup, SteadyClock::now()) : 0.0;
     s["ui_ms_mean"] = timer.mean_phase_ms(&FramePhases::ui_s);
     s["physics_ms_mean"] = timer.mean_phase_ms(&FramePhases::physics_s);
     s["render_ms_mean"] = timer.mean_phase_ms(&FramePhases::render_s);

@@ -25,7 +25,7 @@ struct AdvanceResult {
 
 struct SessionSettings {
   double frame_budget_s = 0.030;  // physics work per UI frame, at most
-  double max_backlog_s = 0.100;   // simulated time allowed to be owed; beyond it, time is dropped
+  double max_backlog_s = 0.250;   // simulated time allowed to be owed (a scheduling hiccup); beyond it, dropped
 };
 
 class SimSession {

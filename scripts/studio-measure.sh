@@ -21,7 +21,8 @@ for fps in 60 0; do
     xvfb-run -a -s "-screen 0 1280x800x24" "$app" --scene scrape --seconds "$seconds" --max-fps "$fps" \
       --input-script "$here/tests/app/data/press_into_table_long.script" --summary "$tmp/s.json" > /dev/null 2>&1
     echo "max-fps $fps run $i: fps_mean $(field fps_mean "$tmp/s.json"), p50 $(field frame_ms_p50 "$tmp/s.json") ms," \
-         "p95 $(field frame_ms_p95 "$tmp/s.json") ms, sim behind after start-up $(field sim_behind_after_startup_s "$tmp/s.json") s," \
+         "p95 $(field frame_ms_p95 "$tmp/s.json") ms, CPU $(field cpu_ms_per_frame "$tmp/s.json") ms/frame," \
+         "sim behind after start-up $(field sim_behind_after_startup_s "$tmp/s.json") s," \
          "launch->first frame $(field launch_to_first_frame_s "$tmp/s.json") s (process age $(field process_age_at_first_frame_s "$tmp/s.json") s)"
   done
 done
