@@ -73,7 +73,7 @@ Command learn_command() {
        {"--updates", "N", "policy updates, 1 .. 100 (default 6)"},
        {"--episodes", "N", "episodes per update, 2 .. 1000 (default 20)"},
        {"--runs", "N", "independent learning runs, 1 .. 100 (default 3)"},
-       {"--sigma", "S", "initial exploration, 0.01 .. 100 (default 4)"},
+       {"--sigma", "S", "initial exploration, 0.01 .. 100 (default 1.5)"},
        {"--epsilon", "E", "REPS KL bound, 0.01 .. 10 (default 0.5)"},
        {"--threads", "T", "worker threads, 1 .. 256 (default: the machine's cores)"},
        {"--out", "DIR", "folder for results and figures (created if missing)"},
@@ -87,7 +87,7 @@ Command learn_command() {
             o.updates = static_cast<int>(args.integer_or("--updates", 6, 1, 100));
             o.episodes = static_cast<int>(args.integer_or("--episodes", 20, 2, 1000));
             o.runs = static_cast<int>(args.integer_or("--runs", 3, 1, 100));
-            o.initial_sigma = args.number_or("--sigma", 4.0, 0.01, 100.0);
+            o.initial_sigma = args.number_or("--sigma", o.initial_sigma, 0.01, 100.0);
             o.epsilon = args.number_or("--epsilon", 0.5, 0.01, 10.0);
             const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
             o.threads = static_cast<int>(args.integer_or("--threads", cores, 1, 256));

@@ -22,7 +22,7 @@ struct LearnOptions {
   int updates = 6;           // policy updates; sets of episodes = updates, plus one evaluation set of the final policy
   int episodes = 20;         // per set
   int runs = 3;
-  double initial_sigma = 4.0;  // isotropic exploration of the initial policy (weights in motion-force per unit of normalized deviation)
+  double initial_sigma = 1.5;  // isotropic exploration of the initial policy (weights in motion-force per unit of normalized deviation)
   double epsilon = 0.5;      // REPS KL bound per update
   int threads = 1;
   EpisodeOptions episode;

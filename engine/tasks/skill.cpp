@@ -148,9 +148,13 @@ Skill build_skill(const std::vector<io::Recording>& demos, const std::vector<std
   }
 
   // 3. Action phases: spectral clustering of the frames, contiguous phases of each demonstration.
+  // The phases are found on images smoothed in time: cells flickering at the detection threshold
+  // and the jolt of first contact would otherwise stand out as short segments of their own.
   PhaseOptions po;
   po.seed = o.seed;
-  const ActionPhases phases = find_action_phases(series, o.phases, po);
+  std::vector<TactileSeries> smoothed = series;
+  for (auto& sm : smoothed) sm.frames = smooth_in_time(sm.frames, o.phase_smoothing_frames);
+  const ActionPhases phases = find_action_phases(smoothed, o.phases, po);
   std::vector<double> mean_u(static_cast<std::size_t>(o.phases + 1), 0.0);
   for (std::size_t d = 0; d < series.size(); ++d) {
     const SeriesPhases& sp = phases.series[d];

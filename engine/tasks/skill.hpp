@@ -61,6 +61,7 @@ struct SkillBuildOptions {
   int kernels = 50;
   Alignment alignment = Alignment::kTruePose;
   double smoothing_frames = 2.5;  // Gaussian smoothing of the component trajectories before the sensory fit
+  double phase_smoothing_frames = 4.0;  // Gaussian smoothing of the images before the phase search
   std::uint64_t seed = 0;  // spectral clustering's k-means
 };
 

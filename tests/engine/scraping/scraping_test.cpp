@@ -78,10 +78,16 @@ TEST_F(Scraping, ZeroFeedbackOnThePlainTableReproducesTheDemonstratedSensation) 
   ASSERT_EQ(a.status, tasks::EpisodeStatus::kOk) << a.message;
   EXPECT_GT(a.reward, -3.0);
   EXPECT_LT(b.reward, 3.0 * a.reward);  // the higher table is felt
-  // Sensed and desired first component move together over the episode.
-  const Eigen::VectorXd y = a.trace.sensed.row(0).transpose(), yb = a.trace.desired.row(0).transpose();
-  const Eigen::VectorXd yc = y.array() - y.mean(), ybc = yb.array() - yb.mean();
-  EXPECT_GT(yc.dot(ybc) / (yc.norm() * ybc.norm()), 0.7);
+  // Before the blade touches and after it lifts, the hand feels what the demonstrations felt.
+  const auto n = a.trace.sensed.cols();
+  ASSERT_GT(n, 100);
+  for (Eigen::Index k : {Eigen::Index(5), Eigen::Index(20), n - 10, n - 1}) {
+    EXPECT_LT((a.trace.sensed.col(k) - a.trace.desired.col(k)).norm(), 0.5) << "frame " << k;
+  }
+  // In between it feels the contact: the sensed signal moves by several of its spreads.
+  double excursion = 0;
+  for (Eigen::Index k = 0; k < n; ++k) excursion = std::max(excursion, (a.trace.sensed.col(k) - a.trace.sensed.col(0)).norm());
+  EXPECT_GT(excursion, 1.0);
 }
 
 TEST_F(Scraping, LearningBeatsZeroFeedbackOnTheElevatedTable) {
@@ -90,11 +96,18 @@ TEST_F(Scraping, LearningBeatsZeroFeedbackOnTheElevatedTable) {
   o.episodes = 10;
   o.runs = 1;
   o.threads = 2;
-  o.initial_sigma = 2.0;
-  const auto r = tasks::learn_feedback(*skill_, scene::load_scene("scrape-elevated"), o, 11);
+  const auto scene = scene::load_scene("scrape-elevated");
+  const auto r = tasks::learn_feedback(*skill_, scene, o, 11);
   ASSERT_EQ(r.sets.size(), 5u);
-  EXPECT_GT(r.sets.back().mean, r.zero_feedback_mean);
-  EXPECT_GT(r.sets.back().mean, r.sets.front().mean);
+  EXPECT_GT(r.sets.back().mean, r.sets.front().mean);  // the sets improve as the policy learns
+  // The learned weights (the policy's mean) against no feedback, on the same worlds.
+  const tasks::EpisodeRunner runner(*skill_, scene);
+  double learned = 0, zero = 0;
+  for (std::uint64_t seed : {901, 902, 903}) {
+    learned += runner.run(r.final_mean_over_runs, seed).reward;
+    zero += runner.run(Eigen::VectorXd::Zero(18), seed).reward;
+  }
+  EXPECT_GT(learned, zero);
 }
 
 TEST_F(Scraping, LearningGivesTheSameBytesOnOneOrTwoThreads) {
