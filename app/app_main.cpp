@@ -158,6 +158,7 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
   double behind_at_startup_s = 0.0;        // simulated time dropped during the first frames
   double cpu_at_startup_s = 0.0;           // CPU time used by then
   SteadyClock::time_point wall_at_startup{};
+  SteadyClock::time_point next_deadline{};  // frame limiter
   // TACTUS_PROFILE=1: finish the GPU work after each stage, so the summary's phase times are real
   // (costs a little frame rate).
   const char* profile_env = std::getenv("TACTUS_PROFILE");
@@ -321,7 +322,19 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
       timer.record(ph);
       break;
     }
-    if (o.max_fps > 0) std::this_thread::sleep_until(start + std::chrono::duration<double>(1.0 / o.max_fps));
+    if (o.max_fps > 0) {
+      // A fixed schedule of frame deadlines, not "start + period": a late wake-up (a busy machine)
+      // shortens the next wait instead of adding up.
+      const auto period = std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(1.0 / o.max_fps));
+      if (frame == 0) next_deadline = start;
+      next_deadline += period;
+      const SteadyClock::time_point now = SteadyClock::now();
+      if (next_deadline < now - period) {
+        next_deadline = now;  // far behind: start a new schedule rather than rush to catch up
+      } else if (next_deadline > now) {
+        std::this_thread::sleep_until(next_deadline);
+      }
+    }
     ph.frame_s = seconds_between(start, SteadyClock::now());
     timer.record(ph);
   }
