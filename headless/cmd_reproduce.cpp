@@ -1,17 +1,44 @@
+// reproduce all / reproduce timeseries: every experiment of the thesis in one command, and the
+// time-series experiment alone. docs/reproduction.md describes the report, docs/timeseries.md the
+// time-series experiment.
 #include <algorithm>
+#include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <thread>
 
 #include "algorithms/common/angles.hpp"
 #include "algorithms/common/error.hpp"
+#include "algorithms/common/rng.hpp"
+#include "engine/io/atomic_file.hpp"
+#include "engine/io/csv.hpp"
+#include "engine/io/recording.hpp"
+#include "engine/io/skill_json.hpp"
+#include "engine/scene/scene_spec.hpp"
+#include "engine/tasks/demonstration.hpp"
+#include "engine/tasks/learning.hpp"
+#include "engine/tasks/reproduction.hpp"
+#include "engine/tasks/skill.hpp"
 #include "engine/tasks/timeseries_experiment.hpp"
 #include "headless/commands.hpp"
+#include "headless/skill_figures.hpp"
 
 namespace tactus::cli {
 
 namespace {
 
+namespace fs = std::filesystem;
+namespace loc = localization;
+using tasks::fixed;
+
 int default_threads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
+fs::path make_dir(const fs::path& dir, const std::string& option) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir)) throw InputError("tactus-headless reproduce: " + option + ": cannot create directory '" + dir.string() + "'");
+  return dir;
+}
 
 Json timeseries_json(const tasks::TimeseriesReproduction& rep) {
   const auto& r = rep.result;
@@ -30,25 +57,469 @@ Json timeseries_json(const tasks::TimeseriesReproduction& rep) {
                                    {"mean_angle_error_deg", r.mean_angle_error_deg},
                                    {"failed", r.failed_localizations}};
   if (!rep.actions.empty()) {
-    double travel[2] = {0, 0}, frames[2] = {0, 0};
-    int n[2] = {0, 0};
-    for (const auto& a : rep.actions) {
-      const int k = a.params.action == tasks::InHandAction::kPush ? 0 : 1;
-      travel[k] += std::abs(a.travel_cm);
-      frames[k] += a.frames;
-      ++n[k];
+    Json actions = Json::object();
+    for (const auto kind : {tasks::InHandAction::kPush, tasks::InHandAction::kPull}) {
+      double travel = 0, turn = 0, frames = 0, change = 0;
+      int n = 0;
+      for (const auto& a : rep.actions) {
+        if (a.params.action != kind) continue;
+        travel += a.travel_cm;
+        turn += std::abs(a.turn_deg);
+        frames += a.frames;
+        change += a.max_image_change_kpa;
+        ++n;
+      }
+      const double d = std::max(1, n);
+      actions[tasks::action_name(kind)] = {{"count", n},
+                                           {"mean_travel_cm", travel / d},
+                                           {"mean_abs_turn_deg", turn / d},
+                                           {"mean_frames", frames / d},
+                                           {"mean_max_image_change_kpa", change / d}};
     }
-    j["actions"] = {{"push", {{"count", n[0]}, {"mean_travel_cm", n[0] ? travel[0] / n[0] : 0.0},
-                              {"mean_frames", n[0] ? frames[0] / n[0] : 0.0}}},
-                    {"pull", {{"count", n[1]}, {"mean_travel_cm", n[1] ? travel[1] / n[1] : 0.0},
-                              {"mean_frames", n[1] ? frames[1] / n[1] : 0.0}}}};
+    j["actions"] = actions;
   }
   Json files = Json::array();
   for (const auto& f : rep.files) files.push_back(f.string());
   j["files"] = files;
   if (!rep.dataset_file.empty()) j["grasp_dataset"] = rep.dataset_file.string();
-  j["seconds"] = {{"grasps", rep.grasps_s}, {"actions", rep.actions_s}, {"analysis", rep.analysis_s}};
   return j;
+}
+
+// Everything `reproduce all` runs, with the thesis's counts or the tiny ones of --quick.
+struct AllConfig {
+  bool quick = false;
+  tasks::LocalizationTablesOptions localization;
+  tasks::TimeseriesReproductionOptions timeseries;
+  int demos = 4;
+  tasks::SkillBuildOptions skill;
+  std::string demo_scene = "scrape";
+  tasks::LearnOptions learn;  // its defaults are the learn command's
+  std::vector<std::string> learn_scenes = {"scrape-elevated", "scrape-ramp"};
+  int threads = 1;
+};
+
+AllConfig make_config(bool quick, int threads) {
+  AllConfig c;
+  c.quick = quick;
+  c.threads = threads;
+  c.localization.threads = threads;
+  c.timeseries.threads = threads;
+  c.timeseries.grasps = tasks::default_grasp_options();
+  c.learn.threads = threads;
+  if (quick) {
+    c.localization.objects = {"screwdriver", "tape"};
+    c.localization.grasps.count = 8;
+    c.localization.group_size = 4;
+    c.timeseries.actions.count = 3;
+    c.timeseries.grasps.count = 10;
+    c.demos = 2;
+    c.learn.updates = 1;
+    c.learn.episodes = 2;
+    c.learn.runs = 1;
+  }
+  return c;
+}
+
+struct LearnedTask {
+  std::string scene;
+  tasks::LearnResult result;
+};
+
+Json learning_json(const std::string& scene, const tasks::Skill& skill, const tasks::LearnResult& r) {
+  Json j;
+  j["scene"] = scene;
+  Json sets = Json::array();
+  for (const auto& s : r.sets) {
+    sets.push_back({{"set", s.set}, {"mean_reward", s.mean}, {"standard_error", s.standard_error},
+                    {"run_mean_reward", s.run_mean}, {"failed_episodes", s.failed}, {"kl", s.kl}});
+  }
+  j["sets"] = sets;
+  j["zero_feedback"] = {{"mean_reward", r.zero_feedback_mean}, {"standard_error", r.zero_feedback_standard_error}};
+  j["improvement"] = r.sets.back().mean - r.sets.front().mean;
+  const int k = skill.components(), s = skill.phase_count(), d = static_cast<int>(skill.motion.dims());
+  Json phases = Json::array();
+  for (int ph = 0; ph < s; ++ph) {
+    double magnitude = 0;
+    for (int m = 0; m < d; ++m) {
+      for (int c = 0; c < k; ++c) magnitude += std::abs(r.final_mean_over_runs[(m * k + c) * s + ph]);
+    }
+    phases.push_back(magnitude / (k * d));
+  }
+  j["mean_abs_weight_by_phase"] = phases;
+  j["final_weights"] = std::vector<double>(r.final_mean_over_runs.data(), r.final_mean_over_runs.data() + r.final_mean_over_runs.size());
+  j["episodes"] = r.episodes_run;
+  j["simulated_s"] = r.simulated_s;
+  return j;
+}
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", &tm);
+  return buf;
+}
+
+// ------------------------------------------------------------------ the report
+
+std::string localization_section(const tasks::LocalizationTables& t, const AllConfig& c) {
+  std::string s = "## 1. In-hand localization (thesis 4.2, Tables 4.1 and 4.2)\n\n";
+  s += "Simulated grasp datasets: " + std::to_string(c.localization.grasps.count) +
+       " grasps per object at random reachable poses (the object files' ranges), grip force " +
+       fixed(c.localization.grasps.grip_force_n, 0) + " N, one frame after settling. Cells: ours (thesis). " +
+       "Position error in cm, angle error in degrees, mean absolute over the trials. Leave-ten-out maps the " +
+       "held-out grasps into one frame by their true relative poses (docs/localization.md).\n\n";
+  const auto& methods = c.localization.methods;
+  for (int table = 0; table < 2; ++table) {
+    const auto& thesis = table == 0 ? tasks::thesis_table_4_1() : tasks::thesis_table_4_2();
+    s += table == 0 ? "**Table 4.1 analogue: leave-one-out.**\n\n"
+                    : "**Table 4.2 analogue: leave-" + std::to_string(c.localization.group_size) + "-out.**\n\n";
+    std::vector<std::string> header = {"object"};
+    for (auto m : methods) {
+      header.push_back(loc::method_name(m) + " pos");
+      header.push_back(loc::method_name(m) + " angle");
+    }
+    std::vector<std::vector<std::string>> rows;
+    std::vector<double> sum_ours(2 * methods.size(), 0.0), sum_thesis(2 * methods.size(), 0.0);
+    int n_thesis = 0;
+    const std::size_t n_obj = c.localization.objects.size();
+    for (std::size_t i = 0; i < n_obj; ++i) {
+      const auto& name = t.rows[i * methods.size()].object;
+      const auto th = tasks::thesis_row(thesis, name);
+      if (th) ++n_thesis;
+      std::vector<std::string> row = {name};
+      for (std::size_t m = 0; m < methods.size(); ++m) {
+        const auto& r = t.rows[i * methods.size() + m];
+        const double pos = table == 0 ? r.loo_position_cm : r.l10o_position_cm;
+        const double ang = table == 0 ? r.loo_angle_deg : r.l10o_angle_deg;
+        sum_ours[2 * m] += pos / static_cast<double>(n_obj);
+        sum_ours[2 * m + 1] += ang / static_cast<double>(n_obj);
+        const std::string tp = th ? " (" + fixed(th->position_cm(methods[m]), 2) + ")" : "";
+        const std::string ta = th ? " (" + fixed(th->angle_deg(methods[m]), 2) + ")" : "";
+        if (th) {
+          sum_thesis[2 * m] += th->position_cm(methods[m]);
+          sum_thesis[2 * m + 1] += th->angle_deg(methods[m]);
+        }
+        row.push_back(fixed(pos, 2) + tp);
+        row.push_back(fixed(ang, 2) + ta);
+      }
+      rows.push_back(row);
+    }
+    std::vector<std::string> avg = {"average"};
+    for (std::size_t k = 0; k < sum_ours.size(); ++k) {
+      // The thesis's average covers its five objects; shown only when all five are here.
+      const bool all = n_thesis == 5 && n_obj == 5;
+      avg.push_back(fixed(sum_ours[k], 2) + (all ? " (" + fixed(sum_thesis[k] / 5.0, 2) + ")" : ""));
+    }
+    rows.push_back(avg);
+    s += tasks::markdown_table(header, rows) + "\n";
+  }
+  std::string cells;
+  for (std::size_t i = 0; i < t.mean_active_cells.size(); ++i) {
+    cells += (i ? ", " : "") + c.localization.objects[i] + " " + fixed(t.mean_active_cells[i], 1);
+  }
+  s += "Pressed cells per grasp (both pads, mean): " + cells + " (thesis: 11 to 32 observations per grip).\n\n";
+  s += "Raw: `localization/tables.csv`, `localization/tables.json`, datasets `localization/grasps_*.jsonl`.\n\n";
+  return s;
+}
+
+std::string timeseries_section(const tasks::TimeseriesReproduction& rep, const AllConfig& c) {
+  const auto& r = rep.result;
+  std::string s = "## 2. Tactile time series (thesis 3.4 and 4.3, Figure 4.3)\n\n";
+  int n_push = 0, n_pull = 0;
+  for (const auto& x : r.series) (x.task == "push" ? n_push : n_pull)++;
+  s += std::to_string(n_push) + " pushes and " + std::to_string(n_pull) + " pulls of the " + c.timeseries.object +
+       " in the gripper (protocol: docs/timeseries.md; handle angle, start position, push direction, distance and " +
+       "speed drawn per action). Each series was localized on its first image (" + r.localization +
+       (r.localization == "voting" ? ", model fitted on " + std::to_string(c.timeseries.grasps.count) + " simulated grasps" : "") +
+       "), aligned to one reference pose, the first image subtracted, the cells standardized; then the DTW kernel " +
+       "similarity of every pair, cosine-normalized.\n\n";
+  s += "![Figure 4.3 analogue](timeseries/fig4_3.png)\n\n";
+  std::vector<std::vector<std::string>> rows = {
+      {"leave-one-out 1-NN accuracy (normalized DTW)", fixed(100.0 * r.loo_1nn_accuracy, 1) + " %", "not reported; the heat map shows \"a clear distinction\""},
+      {"leave-one-out 1-NN accuracy (raw DTW sums)", fixed(100.0 * r.loo_1nn_accuracy_raw, 1) + " %", "-"},
+      {"mean similarity within an action", fixed(r.within_mean, 4), "-"},
+      {"mean similarity between actions", fixed(r.between_mean, 4), "-"},
+      {"first-image localization error", fixed(r.mean_position_error_cm, 2) + " cm, " + fixed(r.mean_angle_error_deg, 1) + " deg",
+       "\"inexact localization\""},
+  };
+  for (std::size_t k = 0; k < r.classes.size(); ++k) {
+    rows.push_back({"mean similarity within " + r.classes[k], fixed(r.class_within_mean[k], 4), "-"});
+  }
+  s += tasks::markdown_table({"measure", "ours", "thesis"}, rows, false) + "\n";
+  if (!rep.actions.empty()) {
+    double travel[2] = {0, 0};
+    int n[2] = {0, 0};
+    for (const auto& a : rep.actions) {
+      const int k = a.params.action == tasks::InHandAction::kPush ? 0 : 1;
+      travel[k] += a.travel_cm;
+      ++n[k];
+    }
+    s += "The handle moved through the grip by " + fixed(travel[0] / std::max(1, n[0]), 1) + " cm per push and " +
+         fixed(travel[1] / std::max(1, n[1]), 1) + " cm per pull on average (simulator's in-hand pose).\n\n";
+  }
+  s += "Raw: `timeseries/similarity.csv` (normalized), `timeseries/dtw_raw.csv`, `timeseries/series.csv`, recordings "
+       "`timeseries/actions/*.jsonl`.\n\n";
+  return s;
+}
+
+std::string skill_section(const tasks::Skill& skill, const tasks::SkillBuildReport& report, const AllConfig& c) {
+  std::string s = "## 3. Skill from demonstrations (thesis 3.1-3.3, Figures 3.1 and 3.2)\n\n";
+  s += std::to_string(c.demos) + " scripted scraping demonstrations in the scene `" + c.demo_scene +
+       "` (tasks::record_scrape_demonstration), built into a skill (tasks::build_skill, default options): " +
+       std::to_string(skill.components()) + " principal components, " + std::to_string(skill.phase_count()) +
+       " phases, " + std::to_string(skill.feedback_size()) + " feedback weights (thesis: 2 components x 3 phases x 3 " +
+       "motion dimensions = 18).\n\n";
+  s += "![Figure 3.1 analogue](skill/fig3_1.png)\n\n![Figure 3.2 analogue](skill/fig3_2.png)\n\n";
+  std::string ratio;
+  const Eigen::VectorXd evr = skill.pca.explained_variance_ratio();
+  for (int k = 0; k < skill.components(); ++k) ratio += (k ? ", " : "") + fixed(100.0 * evr[k], 1) + " %";
+  std::string bounds;
+  for (std::size_t k = 0; k < skill.phase_summary.boundaries_normalized.size(); ++k) {
+    bounds += (k ? ", " : "") + fixed(skill.phase_summary.boundaries_normalized[k], 2);
+  }
+  s += tasks::markdown_table({"measure", "ours"},
+                             {{"frames (all demonstrations)", std::to_string(report.clusters.size())},
+                              {"explained variance of the components", ratio},
+                              {"phase boundaries (fraction of the movement)", bounds}}, false) +
+       "\n";
+  s += "Raw: `skill/skill.json`, demonstrations `skill/demos/*.jsonl`.\n\n";
+  return s;
+}
+
+std::string learning_section(const std::vector<LearnedTask>& tasks_done, const tasks::Skill& skill, const AllConfig& c) {
+  std::string s = "## 4. Learning tactile feedback with REPS (thesis 3.5 and 4.4, Figure 4.4)\n\n";
+  s += std::to_string(c.learn.runs) + " runs per task, " + std::to_string(c.learn.updates) + " policy updates of " +
+       std::to_string(c.learn.episodes) + " episodes each, then one evaluation set (initial sigma " +
+       fixed(c.learn.initial_sigma, 2) + ", epsilon " + fixed(c.learn.epsilon, 2) +
+       "; the defaults of tasks::LearnOptions, as the learn command). Reward: minus the mean squared deviation of " +
+       "the sensed from the desired components per unit time (higher is better). Thesis: 3 runs, 6 updates of 20 " +
+       "episodes, 18 weights; the mean reward rises and its standard error shrinks in both tasks.\n\n";
+  s += "![Figure 4.4 analogue](learning/fig4_4.png)\n\n";
+  std::vector<std::string> header = {"set"};
+  for (const auto& t : tasks_done) header.push_back(t.scene + " mean reward (SE)");
+  std::vector<std::vector<std::string>> rows;
+  const std::size_t sets = tasks_done.front().result.sets.size();
+  for (std::size_t k = 0; k < sets; ++k) {
+    std::vector<std::string> row = {k == 0 ? "0 (before learning)" : std::to_string(k)};
+    for (const auto& t : tasks_done) {
+      row.push_back(fixed(t.result.sets[k].mean, 2) + " (" + fixed(t.result.sets[k].standard_error, 2) + ")");
+    }
+    rows.push_back(row);
+  }
+  std::vector<std::string> zero = {"zero feedback"};
+  for (const auto& t : tasks_done) {
+    zero.push_back(fixed(t.result.zero_feedback_mean, 2) + " (" + fixed(t.result.zero_feedback_standard_error, 2) + ")");
+  }
+  rows.push_back(zero);
+  s += tasks::markdown_table(header, rows) + "\n";
+  // Which phase got the largest weights (thesis: the first on the elevated table, the second on the ramp).
+  std::vector<std::vector<std::string>> wrows;
+  const int k = skill.components(), ph = skill.phase_count(), d = static_cast<int>(skill.motion.dims());
+  for (const auto& t : tasks_done) {
+    std::vector<std::string> row = {t.scene};
+    int best = 0;
+    std::vector<double> mag(static_cast<std::size_t>(ph), 0.0);
+    for (int p = 0; p < ph; ++p) {
+      for (int m = 0; m < d; ++m) {
+        for (int comp = 0; comp < k; ++comp) mag[static_cast<std::size_t>(p)] += std::abs(t.result.final_mean_over_runs[(m * k + comp) * ph + p]) / (k * d);
+      }
+      if (mag[static_cast<std::size_t>(p)] > mag[static_cast<std::size_t>(best)]) best = p;
+    }
+    for (int p = 0; p < ph; ++p) row.push_back(fixed(mag[static_cast<std::size_t>(p)], 3));
+    row.push_back("phase " + std::to_string(best));
+    const bool elevated = t.scene.find("elevated") != std::string::npos;
+    const bool ramp = t.scene.find("ramp") != std::string::npos;
+    row.push_back(elevated ? "phase 0 (the first)" : ramp ? "phase 1 (the second)" : "-");
+    wrows.push_back(row);
+  }
+  std::vector<std::string> wh = {"task"};
+  for (int p = 0; p < ph; ++p) wh.push_back("mean abs weight, phase " + std::to_string(p));
+  wh.push_back("largest (ours)");
+  wh.push_back("largest (thesis)");
+  s += "Learned weights (policy mean averaged over runs), mean magnitude per phase:\n\n" + tasks::markdown_table(wh, wrows) + "\n";
+  s += "Raw: `learning/learning_<scene>.json`, `learning/rewards_<scene>.csv`, learned skills `learning/skill_<scene>.json`.\n\n";
+  return s;
+}
+
+struct AllOutcome {
+  std::vector<tasks::PartTiming> parts;
+  Json results;
+  fs::path report;
+};
+
+AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, const std::string& command_line) {
+  make_dir(dir, "--out");
+  const tasks::MachineInfo machine = tasks::machine_info();
+  const std::string started = now_utc();
+  const tasks::PartClock total("total");
+  const Rng master(seed);
+  const auto part_seed = [&](std::uint64_t k) { return master.split(k).next_u64() >> 1; };
+  AllOutcome out;
+  Json results;
+  results["seed"] = seed;
+  results["quick"] = c.quick;
+
+  // 1. Localization tables.
+  progress("reproduce: 1/4 localization tables");
+  tasks::PartClock clock1("localization tables (grasp datasets, PHOR / voting / ICP, loo and l10o)");
+  const fs::path loc_dir = make_dir(dir / "localization", "--out");
+  const auto tables = tasks::reproduce_localization_tables(c.localization, part_seed(1), loc_dir, progress);
+  {
+    Json rows = Json::array();
+    Eigen::MatrixXd csv(static_cast<Eigen::Index>(tables.rows.size()), 6);
+    for (std::size_t i = 0; i < tables.rows.size(); ++i) {
+      const auto& r = tables.rows[i];
+      rows.push_back({{"object", r.object}, {"method", loc::method_name(r.method)},
+                      {"loo_position_cm", r.loo_position_cm}, {"loo_angle_deg", r.loo_angle_deg},
+                      {"l10o_position_cm", r.l10o_position_cm}, {"l10o_angle_deg", r.l10o_angle_deg}});
+      const auto obj = std::find(c.localization.objects.begin(), c.localization.objects.end(), r.object) - c.localization.objects.begin();
+      csv.row(static_cast<Eigen::Index>(i)) << static_cast<double>(obj), static_cast<double>(r.method), r.loo_position_cm,
+          r.loo_angle_deg, r.l10o_position_cm, r.l10o_angle_deg;
+    }
+    Json lj;
+    lj["grasps_per_object"] = c.localization.grasps.count;
+    lj["group_size"] = c.localization.group_size;
+    lj["objects"] = c.localization.objects;
+    lj["rows"] = rows;
+    lj["source"] = "engine/tasks/reproduction.hpp reproduce_localization_tables (localization_table_row)";
+    io::write_file_atomic(loc_dir / "tables.json", lj.dump(1) + "\n");
+    // Numeric CSV: object and method as indices into tables.json's "objects" and (phor 2, voting 0, icp 1).
+    io::write_csv_atomic(loc_dir / "tables.csv",
+                         {"object_index", "method_index", "loo_position_cm", "loo_angle_deg", "l10o_position_cm", "l10o_angle_deg"}, csv);
+    results["localization"] = lj;
+  }
+  out.parts.push_back(clock1.stop());
+
+  // 2. Time series.
+  progress("reproduce: 2/4 time series (push / pull)");
+  tasks::PartClock clock2("time series (grasp dataset, 2 x " + std::to_string(c.timeseries.actions.count) + " actions, DTW)");
+  const auto ts = tasks::reproduce_timeseries(c.timeseries, part_seed(2), dir / "timeseries", progress);
+  results["timeseries"] = timeseries_json(ts);
+  io::write_file_atomic(dir / "timeseries" / "summary.json", results["timeseries"].dump(1) + "\n");
+  out.parts.push_back(clock2.stop());
+
+  // 3. Skill.
+  progress("reproduce: 3/4 demonstrations and skill");
+  tasks::PartClock clock3("skill (" + std::to_string(c.demos) + " demonstrations, build, Fig. 3.1 / 3.2)");
+  const fs::path skill_dir = make_dir(dir / "skill", "--out");
+  const fs::path demo_dir = make_dir(skill_dir / "demos", "--out");
+  const auto demo_scene = scene::load_scene(c.demo_scene);
+  std::vector<io::Recording> demos;
+  std::vector<std::string> names;
+  const Rng demo_master(part_seed(3));
+  for (int i = 0; i < c.demos; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "demo_%02d.jsonl", i);
+    const fs::path path = demo_dir / name;
+    tasks::record_scrape_demonstration(demo_scene, tasks::ScrapeScript{}, demo_master.split(static_cast<std::uint64_t>(i)).next_u64() >> 1, path);
+    demos.push_back(io::read_recording(path));
+    names.push_back(path.lexically_relative(dir).string());
+  }
+  tasks::SkillBuildOptions so = c.skill;
+  so.seed = part_seed(4);
+  tasks::SkillBuildReport build_report;
+  const tasks::Skill skill = tasks::build_skill(demos, names, so, &build_report);
+  io::save_skill(skill_dir / "skill.json", skill);
+  write_component_figure(skill_dir / "fig3_1.png", skill, build_report);
+  write_phase_figure(skill_dir / "fig3_2.png", skill, build_report);
+  {
+    Json sj;
+    sj["demonstrations"] = c.demos;
+    sj["frames"] = build_report.clusters.size();
+    sj["components"] = skill.components();
+    const Eigen::VectorXd evr = skill.pca.explained_variance_ratio();
+    sj["explained_variance_ratio"] = std::vector<double>(evr.data(), evr.data() + skill.components());
+    sj["phase_boundaries_normalized"] = skill.phase_summary.boundaries_normalized;
+    sj["feedback_weights"] = skill.feedback_size();
+    results["skill"] = sj;
+  }
+  out.parts.push_back(clock3.stop());
+
+  // 4. Learning on both altered scenes.
+  progress("reproduce: 4/4 learning (REPS)");
+  tasks::PartClock clock4("learning (" + std::to_string(c.learn_scenes.size()) + " tasks x " + std::to_string(c.learn.runs) +
+                          " runs x " + std::to_string(c.learn.updates + 1) + " sets x " + std::to_string(c.learn.episodes) +
+                          " episodes, plus baselines)");
+  const fs::path learn_dir = make_dir(dir / "learning", "--out");
+  std::vector<LearnedTask> learned;
+  std::vector<LearningCurve> curves;
+  Json lj = Json::array();
+  for (std::size_t t = 0; t < c.learn_scenes.size(); ++t) {
+    const auto scene = scene::load_scene(c.learn_scenes[t]);
+    const int total_sets = c.learn.updates + 1;
+    auto r = tasks::learn_feedback(skill, scene, c.learn, part_seed(10 + t), [&](int run, int set, const tasks::SetStats& s) {
+      progress("learn " + scene.name + ": run " + std::to_string(run + 1) + "/" + std::to_string(c.learn.runs) + ", set " +
+               std::to_string(set) + "/" + std::to_string(total_sets - 1) + ": mean reward " + fixed(s.run_mean.back(), 3));
+    });
+    Json j = learning_json(scene.name, skill, r);
+    io::write_file_atomic(learn_dir / ("learning_" + scene.name + ".json"), j.dump(1) + "\n");
+    Eigen::MatrixXd table(static_cast<Eigen::Index>(r.sets.size()), 3 + c.learn.runs);
+    std::vector<std::string> header = {"set", "mean_reward", "standard_error"};
+    for (int k = 0; k < c.learn.runs; ++k) header.push_back("run_" + std::to_string(k));
+    for (std::size_t s = 0; s < r.sets.size(); ++s) {
+      const auto row = static_cast<Eigen::Index>(s);
+      table(row, 0) = r.sets[s].set;
+      table(row, 1) = r.sets[s].mean;
+      table(row, 2) = r.sets[s].standard_error;
+      for (int k = 0; k < c.learn.runs; ++k) table(row, 3 + k) = r.sets[s].run_mean[static_cast<std::size_t>(k)];
+    }
+    io::write_csv_atomic(learn_dir / ("rewards_" + scene.name + ".csv"), header, table);
+    tasks::Skill with_weights = skill;
+    with_weights.feedback_theta = r.final_mean_over_runs;
+    io::save_skill(learn_dir / ("skill_" + scene.name + ".json"), with_weights);
+    lj.push_back(j);
+    curves.push_back({scene.name, r});
+    learned.push_back({scene.name, std::move(r)});
+  }
+  write_reward_figure(learn_dir / "fig4_4.png", curves);
+  results["learning"] = {{"updates", c.learn.updates}, {"episodes", c.learn.episodes}, {"runs", c.learn.runs},
+                         {"initial_sigma", c.learn.initial_sigma}, {"epsilon", c.learn.epsilon}, {"tasks", lj}};
+  out.parts.push_back(clock4.stop());
+  const tasks::PartTiming all = total.stop();
+  const tasks::MachineInfo machine_end = tasks::machine_info();
+
+  // Results (deterministic for a seed) and timing (this run's machine and clock) apart.
+  io::write_file_atomic(dir / "results.json", results.dump(1) + "\n");
+  Json timing;
+  timing["machine"] = {{"cpu_model", machine.cpu_model}, {"cores", machine.cores}, {"system", machine.system},
+                       {"load_average_start", machine.load_average}, {"load_average_end", machine_end.load_average}};
+  timing["threads"] = c.threads;
+  timing["started"] = started;
+  Json parts = Json::array();
+  for (const auto& p : out.parts) parts.push_back({{"part", p.part}, {"wall_s", p.wall_s}, {"cpu_s", p.cpu_s}});
+  timing["parts"] = parts;
+  timing["total"] = {{"wall_s", all.wall_s}, {"cpu_s", all.cpu_s}};
+  io::write_file_atomic(dir / "timing.json", timing.dump(1) + "\n");
+
+  // The report.
+  std::string md = "# Tactus: reproduction of the thesis\n\n";
+  md += "Produced by `" + command_line + "` on " + started + (c.quick ? " with **--quick** (tiny counts: a smoke test, "
+        "the numbers mean nothing)" : "") + ". The thesis's numbers are in parentheses or in their own column; all of "
+        "ours come from the simulator (docs/reproduction.md). Same seed, same files, except this report's times and "
+        "`timing.json`.\n\n";
+  md += "## Machine and time\n\n";
+  md += tasks::markdown_table({"machine", ""}, {{"CPU", machine.cpu_model},
+                                         {"cores (threads used)", std::to_string(machine.cores) + " (" + std::to_string(c.threads) + ")"},
+                                         {"system", machine.system},
+                                         {"load average at start / end (other work on the machine)",
+                                          machine.load_average + " / " + machine_end.load_average}}, false) + "\n";
+  std::vector<std::vector<std::string>> trows;
+  for (const auto& p : out.parts) trows.push_back({p.part, fixed(p.wall_s, 1), fixed(p.cpu_s, 1)});
+  trows.push_back({"**total**", "**" + fixed(all.wall_s, 1) + "**", "**" + fixed(all.cpu_s, 1) + "**"});
+  md += tasks::markdown_table({"part", "wall (s)", "CPU, all threads (s)"}, trows) + "\n";
+  md += localization_section(tables, c);
+  md += timeseries_section(ts, c);
+  md += skill_section(skill, build_report, c);
+  md += learning_section(learned, skill, c);
+  md += "## Files\n\n`results.json` (every number above), `timing.json` (machine, time per part), and per part the "
+        "folders `localization/`, `timeseries/`, `skill/`, `learning/` with the raw CSV / JSON / JSON Lines and the "
+        "figures.\n";
+  out.report = dir / "report.md";
+  io::write_file_atomic(out.report, md);
+  out.results = results;
+  return out;
 }
 
 }  // namespace
@@ -60,9 +531,9 @@ Command reproduce_timeseries_command() {
       "Collects a grasp dataset of the object and fits a voting model on it, records --count pushes and\n"
       "--count pulls (tactus-headless actions), localizes each series on its first image, aligns it,\n"
       "subtracts the first image, standardizes the cells and computes the DTW kernel similarity of every\n"
-      "pair. Writes DIR/similarity.csv (cosine-normalized), dtw_raw.csv, series.csv, fig4_3.png, the\n"
-      "dataset and the recordings, and reports leave-one-out 1-NN accuracy and the mean similarity\n"
-      "within and between actions (docs/timeseries.md).",
+      "pair. Writes DIR/similarity.csv (cosine-normalized), dtw_raw.csv, series.csv, fig4_3.png,\n"
+      "summary.json, the dataset and the recordings, and reports leave-one-out 1-NN accuracy and the mean\n"
+      "similarity within and between actions (docs/timeseries.md).",
       {{"--out", "DIR", "folder for every result (created if missing)"},
        {"--object", "NAME|PATH", "the held tool (default screwdriver)"},
        {"--count", "N", "actions of each kind, 2 .. 500 (default 30)"},
@@ -76,7 +547,7 @@ Command reproduce_timeseries_command() {
        {"--json", "", "print one JSON object"}}};
   return {spec, [](const Args& args) {
             tasks::TimeseriesReproductionOptions o;
-            const std::filesystem::path dir = args.text("--out");
+            const fs::path dir = args.text("--out");
             o.object = args.text_or("--object", "screwdriver");
             o.actions.count = static_cast<int>(args.integer_or("--count", 30, 2, 500));
             o.grasps = tasks::default_grasp_options();
@@ -87,21 +558,69 @@ Command reproduce_timeseries_command() {
             o.analysis.window_frames = args.has("--window") ? static_cast<int>(args.integer("--window", 0, 100000)) : -1;
             if (args.has("--actions")) o.existing_actions = args.text("--actions");
             o.threads = static_cast<int>(args.integer_or("--threads", default_threads(), 1, 256));
+            make_dir(dir, "--out");
+            const tasks::PartClock clock("timeseries");
             const auto rep = tasks::reproduce_timeseries(o, args.seed(), dir, [](const std::string& s) { progress(s); });
             Json j;
             j["out"] = dir.string();
             j["object"] = o.object;
             j["window_frames"] = o.analysis.window_frames;
             const Json t = timeseries_json(rep);
+            io::write_file_atomic(dir / "summary.json", t.dump(1) + "\n");
             for (auto it = t.begin(); it != t.end(); ++it) j[it.key()] = it.value();
+            const tasks::PartTiming took = clock.stop();
+            j["seconds"] = {{"grasps", rep.grasps_s}, {"actions", rep.actions_s}, {"analysis", rep.analysis_s},
+                            {"total_wall", took.wall_s}, {"total_cpu", took.cpu_s}};
             print_result(j, args.has("--json"));
             return 0;
           }};
 }
 
 Command reproduce_all_command() {
-  CommandSpec spec{"reproduce all", "run every experiment of the thesis and write one report (in progress)", "", {}};
-  return {spec, [](const Args&) { return 2; }};
+  CommandSpec spec{
+      "reproduce all",
+      "run every experiment of the thesis and write one report (DIR/report.md) with figures, tables and raw data",
+      "Runs, in order: the localization tables (Tables 4.1 / 4.2: grasp datasets of five tools, PHOR,\n"
+      "voting and ICP, leave-one-out and leave-ten-out), the time-series experiment (Fig. 4.3: 30 pushes\n"
+      "and 30 pulls of the screwdriver, DTW similarity, 1-NN accuracy), the scraping skill from scripted\n"
+      "demonstrations (Fig. 3.1 / 3.2) and learning its tactile feedback with REPS on the elevated table\n"
+      "and on the ramp, 3 runs each (Fig. 4.4). DIR/report.md puts the thesis's numbers beside ours and\n"
+      "lists the machine and the time of every part; results.json and timing.json hold the numbers;\n"
+      "DIR/localization, timeseries, skill and learning the raw files (docs/reproduction.md).\n"
+      "--quick uses tiny counts (2 tools x 8 grasps, 3 + 3 actions, 2 demonstrations, 1 run of 1 update\n"
+      "of 2 episodes) to check that everything runs; its numbers mean nothing.",
+      {{"--out", "DIR", "folder for the report and every result (created if missing)"},
+       {"--quick", "", "tiny counts, for a smoke test of the whole pipeline (a minute or so)"},
+       {"--threads", "T", "worker threads, 1 .. 256 (default: the machine's cores)"},
+       {"--seed", "N", "seed of every random choice (default 0)"},
+       {"--json", "", "print one JSON object"}}};
+  return {spec, [](const Args& args) {
+            const fs::path dir = args.text("--out");
+            const int threads = static_cast<int>(args.integer_or("--threads", default_threads(), 1, 256));
+            const bool quick = args.has("--quick");
+            const AllConfig c = make_config(quick, threads);
+            std::string cmd = "tactus-headless reproduce all --out " + dir.string() + " --seed " + std::to_string(args.seed());
+            if (quick) cmd += " --quick";
+            if (args.has("--threads")) cmd += " --threads " + std::to_string(threads);
+            const AllOutcome o = run_all(c, args.seed(), dir, cmd);
+            Json j;
+            j["report"] = o.report.string();
+            j["quick"] = quick;
+            Json parts = Json::array();
+            double total = 0;
+            for (const auto& p : o.parts) {
+              parts.push_back({{"part", p.part}, {"wall_s", p.wall_s}, {"cpu_s", p.cpu_s}});
+              total += p.wall_s;
+            }
+            j["parts"] = parts;
+            j["wall_s"] = total;
+            const auto& ts = o.results["timeseries"];
+            j["timeseries"] = {{"loo_1nn_accuracy", ts["loo_1nn_accuracy"]},
+                               {"within_action_mean_similarity", ts["within_action_mean_similarity"]},
+                               {"between_action_mean_similarity", ts["between_action_mean_similarity"]}};
+            print_result(j, args.has("--json"));
+            return 0;
+          }};
 }
 
 }  // namespace tactus::cli
