@@ -40,7 +40,9 @@ fs::path make_dir(const fs::path& dir, const std::string& option) {
   return dir;
 }
 
-Json timeseries_json(const tasks::TimeseriesReproduction& rep) {
+// Paths relative to `base` (the folder the JSON is written to), so results do not depend on where they were made.
+Json timeseries_json(const tasks::TimeseriesReproduction& rep, const fs::path& base) {
+  const auto rel = [&](const fs::path& p) { return p.lexically_relative(base).generic_string(); };
   const auto& r = rep.result;
   Json j;
   j["series"] = r.series.size();
@@ -79,9 +81,9 @@ Json timeseries_json(const tasks::TimeseriesReproduction& rep) {
     j["actions"] = actions;
   }
   Json files = Json::array();
-  for (const auto& f : rep.files) files.push_back(f.string());
+  for (const auto& f : rep.files) files.push_back(rel(f));
   j["files"] = files;
-  if (!rep.dataset_file.empty()) j["grasp_dataset"] = rep.dataset_file.string();
+  if (!rep.dataset_file.empty()) j["grasp_dataset"] = rel(rep.dataset_file);
   return j;
 }
 
@@ -396,7 +398,7 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
   progress("reproduce: 2/4 time series (push / pull)");
   tasks::PartClock clock2("time series (grasp dataset, 2 x " + std::to_string(c.timeseries.actions.count) + " actions, DTW)");
   const auto ts = tasks::reproduce_timeseries(c.timeseries, part_seed(2), dir / "timeseries", progress);
-  results["timeseries"] = timeseries_json(ts);
+  results["timeseries"] = timeseries_json(ts, dir / "timeseries");
   io::write_file_atomic(dir / "timeseries" / "summary.json", results["timeseries"].dump(1) + "\n");
   out.parts.push_back(clock2.stop());
 
@@ -548,6 +550,15 @@ Command reproduce_timeseries_command() {
   return {spec, [](const Args& args) {
             tasks::TimeseriesReproductionOptions o;
             const fs::path dir = args.text("--out");
+            if (args.has("--actions") && args.has("--count")) {
+              throw InputError(args.prefix() + ": --count and --actions exclude each other (--actions analyses existing recordings)");
+            }
+            if (args.has("--grasps") && args.choice_or("--localization", {"voting", "true-pose"}, "voting") == "true-pose") {
+              throw InputError(args.prefix() + ": --grasps needs --localization voting (true-pose uses no grasp dataset)");
+            }
+            if (args.has("--no-angle-prior") && args.choice_or("--localization", {"voting", "true-pose"}, "voting") == "true-pose") {
+              throw InputError(args.prefix() + ": --no-angle-prior needs --localization voting");
+            }
             o.object = args.text_or("--object", "screwdriver");
             o.actions.count = static_cast<int>(args.integer_or("--count", 30, 2, 500));
             o.grasps = tasks::default_grasp_options();
@@ -565,7 +576,7 @@ Command reproduce_timeseries_command() {
             j["out"] = dir.string();
             j["object"] = o.object;
             j["window_frames"] = o.analysis.window_frames;
-            const Json t = timeseries_json(rep);
+            const Json t = timeseries_json(rep, dir);
             io::write_file_atomic(dir / "summary.json", t.dump(1) + "\n");
             for (auto it = t.begin(); it != t.end(); ++it) j[it.key()] = it.value();
             const tasks::PartTiming took = clock.stop();

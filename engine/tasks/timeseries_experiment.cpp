@@ -290,11 +290,14 @@ TimeseriesReproduction reproduce_timeseries(const TimeseriesReproductionOptions&
   const auto say = [&](const std::string& s) {
     if (progress) progress(s);
   };
+  // Every input is checked before anything is computed or written.
+  const scene::SceneSpec base = scene::load_scene(o.scene);
+  const scene::ObjectModel object = scene::load_object(o.object);
+  std::vector<std::filesystem::path> files;
+  if (o.existing_actions) files = io::recording_files(*o.existing_actions);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (!std::filesystem::is_directory(dir)) throw InputError("cannot create directory '" + dir.string() + "'");
-  const scene::SceneSpec base = scene::load_scene(o.scene);
-  const scene::ObjectModel object = scene::load_object(o.object);
   const Rng master(seed);
   TimeseriesReproduction out;
 
@@ -316,10 +319,7 @@ TimeseriesReproduction reproduce_timeseries(const TimeseriesReproductionOptions&
     out.grasps_s = seconds_since(t0);
   }
 
-  std::vector<std::filesystem::path> files;
-  if (o.existing_actions) {
-    files = io::recording_files(*o.existing_actions);
-  } else {
+  if (!o.existing_actions) {
     const auto t0 = clock::now();
     ActionSetOptions a = o.actions;
     a.threads = o.threads;
