@@ -569,7 +569,6 @@ Command reproduce_timeseries_command() {
             o.analysis.window_frames = args.has("--window") ? static_cast<int>(args.integer("--window", 0, 100000)) : -1;
             if (args.has("--actions")) o.existing_actions = args.text("--actions");
             o.threads = static_cast<int>(args.integer_or("--threads", default_threads(), 1, 256));
-            make_dir(dir, "--out");
             const tasks::PartClock clock("timeseries");
             const auto rep = tasks::reproduce_timeseries(o, args.seed(), dir, [](const std::string& s) { progress(s); });
             Json j;
