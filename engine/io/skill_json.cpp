@@ -1,6 +1,7 @@
 #include "engine/io/skill_json.hpp"
 
-#include "algorithms/common/angles.hpp"
+#include <cmath>
+
 #include "algorithms/common/error.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/dmp_json.hpp"
@@ -24,8 +25,7 @@ Json skill_to_json(const tasks::Skill& s) {
   j["layout"] = layout_to_json(*s.layout);
   j["alignment"] = {{"method", tasks::alignment_name(s.alignment)},
                     {"reference_pose",
-                     {{"x_cm", 100.0 * s.reference_pose.x}, {"y_cm", 100.0 * s.reference_pose.y},
-                      {"angle_deg", rad_to_deg(s.reference_pose.theta)}}}};
+                     {{"x_m", s.reference_pose.x}, {"y_m", s.reference_pose.y}, {"theta_rad", s.reference_pose.theta}}}};
   j["pca"] = pca_to_json(s.pca);
   j["component_scale"] = jf::vector_json(s.component_scale);
   j["motion"] = dmp_to_json(s.motion);
@@ -65,9 +65,9 @@ tasks::Skill skill_from_json(const Json& doc, const std::string& source) {
     throw InputError(at("alignment.method") + ": " + e.what());
   }
   const Json& ref = jf::member(al, "reference_pose", at("alignment"));
-  s.reference_pose = {0.01 * jf::finite_number(jf::member(ref, "x_cm", at("alignment.reference_pose")), at("alignment.reference_pose.x_cm")),
-                      0.01 * jf::finite_number(jf::member(ref, "y_cm", at("alignment.reference_pose")), at("alignment.reference_pose.y_cm")),
-                      deg_to_rad(jf::finite_number(jf::member(ref, "angle_deg", at("alignment.reference_pose")), at("alignment.reference_pose.angle_deg")))};
+  s.reference_pose = {jf::finite_number(jf::member(ref, "x_m", at("alignment.reference_pose")), at("alignment.reference_pose.x_m")),
+                      jf::finite_number(jf::member(ref, "y_m", at("alignment.reference_pose")), at("alignment.reference_pose.y_m")),
+                      jf::finite_number(jf::member(ref, "theta_rad", at("alignment.reference_pose")), at("alignment.reference_pose.theta_rad"))};
   s.pca = pca_from_json(jf::member(doc, "pca", source), at("pca"));
   s.component_scale = jf::vector(jf::member(doc, "component_scale", source), at("component_scale"), s.sensory.dims());
   if ((s.component_scale.array() <= 0).any()) throw InputError(at("component_scale") + ": scales must be positive");
@@ -88,8 +88,8 @@ tasks::Skill skill_from_json(const Json& doc, const std::string& source) {
     s.phase_summary.demo_boundaries_s.emplace_back(b.data(), b.data() + b.size());
   }
   const Eigen::VectorXd q = jf::vector(jf::member(doc, "hand_orientation_xyzw", source), at("hand_orientation_xyzw"), 4);
-  if (q.norm() < 1e-9) throw InputError(at("hand_orientation_xyzw") + ": zero quaternion");
-  s.hand_orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
+  if (std::abs(q.norm() - 1.0) > 1e-6) throw InputError(at("hand_orientation_xyzw") + ": not a unit quaternion (norm " + std::to_string(q.norm()) + ")");
+  s.hand_orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
   const Json& fb = jf::member(doc, "feedback", source);
   const Json& theta = jf::member(fb, "theta", at("feedback"));
   if (!theta.is_null()) s.feedback_theta = jf::vector(theta, at("feedback.theta"), s.feedback_size());

@@ -5,7 +5,7 @@
 //   {"format": "tactus.skill", "version": 1, "task": "scrape", "scene": "scrape",
 //    "object": "spatula", "demonstrations": ["demos/demo_00.jsonl", ...],
 //    "layout": {"pads": [...]},
-//    "alignment": {"method": "true-pose" | "none", "reference_pose": {"x_cm", "y_cm", "angle_deg"}},
+//    "alignment": {"method": "true-pose" | "none", "reference_pose": {"x_m", "y_m", "theta_rad"}},
 //    "pca": {...PcaModel...}, "component_scale": [k],
 //    "motion": {...Dmp x, y, z...}, "sensory": {...Dmp of the normalized components...},
 //    "phases": {...PhaseMap...},

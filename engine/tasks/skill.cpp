@@ -8,6 +8,7 @@
 #include "algorithms/dmp/dmp_fit.hpp"
 #include "algorithms/tactile/action_phases.hpp"
 #include "algorithms/tactile/alignment.hpp"
+#include "algorithms/tactile/kernel_segmentation.hpp"
 #include "algorithms/tactile/tactile_series.hpp"
 
 namespace tactus::tasks {
@@ -156,19 +157,33 @@ Skill build_skill(const std::vector<io::Recording>& demos, const std::vector<std
   for (auto& sm : smoothed) sm.frames = smooth_in_time(sm.frames, o.phase_smoothing_frames);
   const ActionPhases phases = find_action_phases(smoothed, o.phases, po);
   std::vector<double> mean_u(static_cast<std::size_t>(o.phases + 1), 0.0);
+  Eigen::Index offset = 0;
   for (std::size_t d = 0; d < series.size(); ++d) {
-    const SeriesPhases& sp = phases.series[d];
-    const double t0 = series[d].t_s[0];
-    const double duration = series[d].t_s[series[d].size() - 1] - t0;
-    skill.phase_summary.demo_boundaries_s.push_back(sp.boundaries_s);
+    // Contiguous phases: the least-scatter segmentation of this demonstration's block of the
+    // similarity matrix (kernel_segmentation.hpp), each phase at least 5 % of the movement.
+    const int n = series[d].size();
+    const auto b = kernel_k_segments(phases.similarity.block(offset, offset, n, n), o.phases, std::max(1, n / 20));
+    offset += n;
+    const Eigen::VectorXd& t = series[d].t_s;
+    const double t0 = t[0];
+    const double frame_dt = n > 1 ? (t[n - 1] - t0) / (n - 1) : 0.0;
+    std::vector<double> bounds_s;
     for (int s = 0; s <= o.phases; ++s) {
-      mean_u[static_cast<std::size_t>(s)] += std::clamp((sp.boundaries_s[static_cast<std::size_t>(s)] - t0) / duration, 0.0, 1.0);
+      const int f = b[static_cast<std::size_t>(s)];
+      bounds_s.push_back(f < n ? t[f] : t[n - 1] + frame_dt);
+    }
+    const double duration = bounds_s.back() - t0;
+    skill.phase_summary.demo_boundaries_s.push_back(bounds_s);
+    for (int s = 0; s <= o.phases; ++s) {
+      mean_u[static_cast<std::size_t>(s)] += std::clamp((bounds_s[static_cast<std::size_t>(s)] - t0) / duration, 0.0, 1.0);
     }
     if (report) {
-      std::vector<int> labels(static_cast<std::size_t>(series[d].size()));
-      for (int k = 0; k < series[d].size(); ++k) labels[static_cast<std::size_t>(k)] = sp.phase_of_frame(k);
+      std::vector<int> labels(static_cast<std::size_t>(n));
+      for (int s = 0; s < o.phases; ++s) {
+        for (int f = b[static_cast<std::size_t>(s)]; f < b[static_cast<std::size_t>(s + 1)]; ++f) labels[static_cast<std::size_t>(f)] = s;
+      }
       report->frame_phase.push_back(labels);
-      report->times_s.push_back(series[d].t_s);
+      report->times_s.push_back(t);
     }
   }
   for (auto& u : mean_u) u /= static_cast<double>(series.size());

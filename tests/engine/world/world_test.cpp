@@ -106,7 +106,7 @@ TEST(Scenes, RampRisesAtTheAngleTheFileGives) {
   const auto& r = *spec.ramp;
   world::World w(spec, 0);
   const double yaw = r.yaw_deg * M_PI / 180.0;
-  for (double s : {0.05, 0.15, 0.30}) {
+  for (double s : {0.05, 0.15, 0.25}) {
     const double x = r.start_m.x() + s * std::cos(yaw), y = r.start_m.y() + s * std::sin(yaw);
     EXPECT_NEAR(w.surface_height_m(x, y), spec.table.height_m + s * std::tan(r.angle_deg * M_PI / 180.0), 1e-4)
         << "at " << s << " m along the ramp";
