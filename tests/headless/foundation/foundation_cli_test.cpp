@@ -126,6 +126,18 @@ TEST(CalibrateCommand, RejectsAnUnknownPad) {
   EXPECT_NE(r.err.find("0|1"), std::string::npos) << r.err;
 }
 
+// The frame measurement times a real frame: the settled, held spatula presses a band of cells on
+// the pads, so a frame that lost its contacts (or a bench timing an empty loop) shows here.
+TEST(Bench, TactileFrameIsMeasuredOnAHeldToolThatPressesCells) {
+  const CliRun r = run("bench --only tactile_frame_us --seconds 0.1 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("tactile_frame_us")) << r.out;
+  EXPECT_GT(j["tactile_frame_us"]["value"].get<double>(), 0.0);
+  EXPECT_GE(j["tactile_frame_us"]["pressed_cells"].get<int>(), 4);
+  EXPECT_FALSE(j.contains("scrape_physics_rtf"));  // --only runs one measurement
+}
+
 TEST(HelpText, EveryCommandHasHelp) {
   const CliRun list = run("--help");
   ASSERT_EQ(list.status, 0);
