@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 #include <thread>
 
@@ -44,6 +45,26 @@ Json learn_json(const std::string& scene, const tasks::Skill& skill, const tasks
     phases.push_back(p);
   }
   j["final_weights_by_phase"] = phases;
+  // Standard error of every final weight over runs, in the same layout: a weight that matters has
+  // the same sign in every run, while one that does not drifts with the exploration noise, so
+  // mean / standard error shows which weights learning settled (docs/scraping.md).
+  const int run_count = static_cast<int>(r.final_mean.size());
+  Json errors = Json::array();
+  for (int ph = 0; ph < s; ++ph) {
+    Json p;
+    for (int m = 0; m < d; ++m) {
+      Json comps = Json::array();
+      for (int c = 0; c < k; ++c) {
+        const int i = (m * k + c) * s + ph;
+        double var = 0;
+        for (const auto& w : r.final_mean) var += std::pow(w[i] - r.final_mean_over_runs[i], 2);
+        comps.push_back(run_count > 1 ? std::sqrt(var / (run_count - 1) / run_count) : 0.0);
+      }
+      p[m < 3 ? axis[m] : std::to_string(m)] = comps;
+    }
+    errors.push_back(p);
+  }
+  j["final_weights_by_phase_standard_error"] = errors;
   Json runs = Json::array();
   for (const auto& m : r.final_mean) runs.push_back(std::vector<double>(m.data(), m.data() + m.size()));
   j["final_weights_per_run"] = runs;
