@@ -38,6 +38,9 @@ Key map_key(int key) {
     case GLFW_KEY_P: return Key::kP;
     case GLFW_KEY_ESCAPE: return Key::kEscape;
     case GLFW_KEY_Q: return Key::kQ;
+    case GLFW_KEY_F5: return Key::kF5;
+    case GLFW_KEY_S: return Key::kS;
+    case GLFW_KEY_DELETE: return Key::kDelete;
     default: return Key::kUnknown;
   }
 }

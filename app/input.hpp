@@ -8,7 +8,7 @@ namespace tactus::app {
 
 enum class Key {
   kSpace, kPeriod, kR, kV, kHome, kO, kC, kG, kEqual, kMinus, kLeftBracket, kRightBracket, k1, kT,
-  kF1, kF12, kP, kEscape, kQ, kUnknown
+  kF1, kF12, kP, kEscape, kQ, kF5, kS, kDelete, kUnknown
 };
 
 struct Modifiers {

@@ -41,6 +41,12 @@ struct AdjustGripForce {
 };
 struct CancelDrag {};
 
+// Recording (the recording panel and F5 / Ctrl+S / Ctrl+Delete).
+struct ToggleRecording {};
+struct StopRecording {};
+struct SaveTake {};
+struct DiscardTake {};
+
 // View and application.
 struct ResetView {};
 struct ToggleTint {};
@@ -56,6 +62,7 @@ using Intent = std::variant<intent::Play, intent::Pause, intent::TogglePlay, int
                             intent::LoadScene, intent::SetSpeed, intent::ScaleSpeed, intent::OpenJaws,
                             intent::CloseJaws, intent::ToggleJaws, intent::SetGripForce, intent::AdjustGripForce,
                             intent::CancelDrag, intent::ResetView, intent::ToggleTint, intent::ToggleHelp,
-                            intent::Screenshot, intent::Quit>;
+                            intent::Screenshot, intent::Quit, intent::ToggleRecording, intent::StopRecording,
+                            intent::SaveTake, intent::DiscardTake>;
 
 }  // namespace tactus::app

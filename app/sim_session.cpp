@@ -28,7 +28,8 @@ SimSession::~SimSession() {
 SimSession::Built SimSession::build(const scene::SceneSpec& spec, std::uint64_t seed) {
   Built b;
   b.world = std::make_unique<world::World>(spec, seed);
-  b.sensor = std::make_unique<sensors::TactileSensor>(*b.world);
+  // The scene's sensor parameters, as the engine's tasks (episodes, demonstrations) build them.
+  b.sensor = std::make_unique<sensors::TactileSensor>(*b.world, spec.tactile);
   return b;
 }
 
@@ -45,6 +46,13 @@ void SimSession::load_now(const std::string& scene) {
   const scene::SceneSpec spec = scene::load_scene(scene);
   install(build(spec, seed_), scene);
   load_error_.clear();
+}
+
+void SimSession::adopt(std::unique_ptr<world::World> world, std::unique_ptr<sensors::TactileSensor> sensor, std::string label) {
+  Built b;
+  b.world = std::move(world);
+  b.sensor = std::move(sensor);
+  install(std::move(b), std::move(label));
 }
 
 void SimSession::reset() { install(build(world_->spec(), seed_), source_); }
@@ -78,8 +86,17 @@ void SimSession::set_speed(double factor) {
 }
 
 void SimSession::one_step() {
-  if (pre_step_) pre_step_(*world_);
+  for (auto& [id, hook] : pre_step_) hook(*world_);
   world_->step();
+}
+
+int SimSession::add_pre_step_hook(std::function<void(world::World&)> hook) {
+  pre_step_.emplace_back(next_hook_, std::move(hook));
+  return next_hook_++;
+}
+
+void SimSession::remove_pre_step_hook(int id) {
+  std::erase_if(pre_step_, [id](const auto& h) { return h.first == id; });
 }
 
 void SimSession::step(int physics_steps) {

@@ -9,6 +9,8 @@
 #include <future>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/scene/scene_spec.hpp"
 #include "engine/sensors/tactile_sensor.hpp"
@@ -56,6 +58,8 @@ class SimSession {
   [[nodiscard]] const std::string& load_error() const { return load_error_; }
   void poll();  // called every frame
   void load_now(const std::string& scene);  // synchronous; throws InputError
+  // Replaces the world by one built elsewhere (a performed grasp); `label` names it in the UI.
+  void adopt(std::unique_ptr<world::World> world, std::unique_ptr<sensors::TactileSensor> sensor, std::string label);
 
   [[nodiscard]] bool running() const { return running_; }
   void set_running(bool on);
@@ -67,8 +71,10 @@ class SimSession {
   // Steps now, whatever the running state (single step while paused).
   void step(int physics_steps);
 
-  // Called before every physics step (the drag controller's compliant target update).
-  void set_pre_step_hook(std::function<void(world::World&)> hook) { pre_step_ = std::move(hook); }
+  // Called before every physics step, in the order added (the drag controller's compliant target
+  // update, a running skill's DMP step). Returns an id for remove_pre_step_hook.
+  int add_pre_step_hook(std::function<void(world::World&)> hook);
+  void remove_pre_step_hook(int id);
 
   // Statistics.
   [[nodiscard]] double behind_s() const { return behind_s_; }          // total simulated time dropped
@@ -103,7 +109,8 @@ class SimSession {
   long long frames_behind_ = 0;
   double rtf_ = 0.0, rtf_sim_ = 0.0, rtf_wall_ = 0.0;
   AdvanceResult last_;
-  std::function<void(world::World&)> pre_step_;
+  std::vector<std::pair<int, std::function<void(world::World&)>>> pre_step_;
+  int next_hook_ = 1;
 };
 
 }  // namespace tactus::app

@@ -21,6 +21,9 @@ Studio::Studio(const StudioOptions& options)
     : session_(options.scene, options.seed, options.session, options.clock),
       teach_(session_, options.teach),
       monitor_(session_),
+      recording_(session_, options.recording, options.clock),
+      skill_run_(session_),
+      localization_(session_),
       camera_(render::default_view(session_.world())),
       scene_names_(scene::scene_names()),
       scene_shown_(session_.scene_source()) {}
@@ -41,6 +44,11 @@ render::RenderOptions Studio::render_options() const {
   o.dragging = teach_.dragging();
   o.highlight = viewport_.hovered();
   return o;
+}
+
+const sensors::TactileFrame* Studio::shown_frame() const {
+  if (const auto* f = recording_.replay_frame()) return f;
+  return monitor_.latest();
 }
 
 std::vector<std::string> Studio::take_screenshot_requests() {
@@ -83,6 +91,18 @@ void Studio::apply(const Intent& intent) {
                  [&](const intent::ToggleHelp&) { view_.show_help = !view_.show_help; },
                  [&](const intent::Screenshot& s) { screenshots_.push_back(s.path); },
                  [&](const intent::Quit&) { quit_ = true; },
+                 [&](const intent::ToggleRecording&) {
+                   try {
+                     recording_.toggle();
+                   } catch (const std::exception& e) {
+                     message_ = e.what();
+                   }
+                 },
+                 [&](const intent::StopRecording&) { recording_.stop(); },
+                 [&](const intent::SaveTake&) {
+                   if (auto p = recording_.save()) message_ = "saved " + p->string();
+                 },
+                 [&](const intent::DiscardTake&) { recording_.discard(); },
              },
              intent);
 }
@@ -106,6 +126,10 @@ void Studio::frame(const FrameInput& input) {
     camera_ = render::default_view(session_.world());
   }
   monitor_.update();
+  recording_.update(input.wall_dt_s);
+  skill_run_.update();
+  learning_.poll();
+  localization_.poll();
   viewport_.update(input.pointer, input.ui_has_mouse, input.viewport, camera_, teach_, session_.world());
   session_.advance(input.wall_dt_s);
 }

@@ -8,6 +8,10 @@
 #include <vector>
 
 #include "app/input.hpp"
+#include "app/learning_controller.hpp"
+#include "app/localization_controller.hpp"
+#include "app/recording_controller.hpp"
+#include "app/skill_run_controller.hpp"
 #include "app/intents.hpp"
 #include "app/sim_session.hpp"
 #include "app/tactile_monitor.hpp"
@@ -23,6 +27,7 @@ struct StudioOptions {
   std::uint64_t seed = 0;
   SessionSettings session;
   TeachSettings teach;
+  RecordingSettings recording;
   SimSession::Clock clock;  // default: steady clock
 };
 
@@ -57,6 +62,13 @@ class Studio {
   [[nodiscard]] TeachController& teach() { return teach_; }
   [[nodiscard]] ViewportController& viewport() { return viewport_; }
   [[nodiscard]] TactileMonitor& monitor() { return monitor_; }
+  [[nodiscard]] RecordingController& recording() { return recording_; }
+  [[nodiscard]] LearningController& learning() { return learning_; }
+  [[nodiscard]] SkillRunController& skill_run() { return skill_run_; }
+  [[nodiscard]] LocalizationController& localization() { return localization_; }
+  // The tactile frame the heat maps and the pad tint show: the replayed one while a
+  // demonstration is replayed, else the live one (nullptr before the first frame).
+  [[nodiscard]] const sensors::TactileFrame* shown_frame() const;
   [[nodiscard]] render::OrbitCamera& camera() { return camera_; }
   [[nodiscard]] ViewSettings& view() { return view_; }
   [[nodiscard]] const render::Viewport& last_viewport() const { return last_viewport_; }
@@ -77,6 +89,10 @@ class Studio {
   TeachController teach_;
   ViewportController viewport_;
   TactileMonitor monitor_;
+  RecordingController recording_;
+  LearningController learning_;
+  SkillRunController skill_run_;
+  LocalizationController localization_;
   render::OrbitCamera camera_;
   ViewSettings view_;
   std::vector<Intent> pending_;

@@ -20,10 +20,10 @@ const char* drag_mode_name(DragMode mode) {
 
 TeachController::TeachController(SimSession& session, TeachSettings settings)
     : session_(session), settings_(settings) {
-  session_.set_pre_step_hook([this](world::World& w) { pre_step(w); });
+  hook_ = session_.add_pre_step_hook([this](world::World& w) { pre_step(w); });
 }
 
-TeachController::~TeachController() { session_.set_pre_step_hook({}); }
+TeachController::~TeachController() { session_.remove_pre_step_hook(hook_); }
 
 void TeachController::begin_drag(const render::OrbitCamera& camera, const render::Viewport& viewport,
                                  const Eigen::Vector2d& mouse_px, const Eigen::Vector3d& grab_point_m,

@@ -84,6 +84,7 @@ class TeachController {
   TeachSettings settings_;
   long long generation_ = -1;
   bool dragging_ = false;
+  int hook_ = 0;  // our pre-step hook in the session
   DragMode mode_ = DragMode::kViewPlane;
   Eigen::Isometry3d start_ = Eigen::Isometry3d::Identity();   // desired pose at the last anchor
   Eigen::Isometry3d origin_ = Eigen::Isometry3d::Identity();  // hand pose when the drag began

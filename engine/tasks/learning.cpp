@@ -12,12 +12,14 @@
 namespace tactus::tasks {
 
 std::vector<EpisodeResult> run_episodes(const EpisodeRunner& runner, const Eigen::MatrixXd& thetas,
-                                        const std::vector<std::uint64_t>& seeds, int threads) {
+                                        const std::vector<std::uint64_t>& seeds, int threads,
+                                        const std::atomic<bool>* cancel) {
   const auto n = static_cast<std::size_t>(thetas.rows());
   std::vector<EpisodeResult> results(n);
   std::atomic<std::size_t> next{0};
   auto worker = [&]() {
     for (std::size_t i = next++; i < n; i = next++) {
+      if (cancel != nullptr && cancel->load()) return;
       results[i] = runner.run(thetas.row(static_cast<Eigen::Index>(i)).transpose(), seeds[i]);
     }
   };
@@ -26,6 +28,7 @@ std::vector<EpisodeResult> run_episodes(const EpisodeRunner& runner, const Eigen
   for (int k = 1; k < t; ++k) pool.emplace_back(worker);
   worker();
   for (auto& th : pool) th.join();
+  if (cancel != nullptr && cancel->load()) throw LearnCancelled();
   return results;
 }
 
@@ -85,11 +88,12 @@ LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, co
   for (int run = 0; run < o.runs; ++run) {
     learning::GaussianPolicy policy = learning::GaussianPolicy::isotropic(Eigen::VectorXd::Zero(n), o.initial_sigma);
     Rng rng = Rng(seed).split(0xF00D + static_cast<std::uint64_t>(run));
+    if (o.on_policy) o.on_policy(run, 0, policy.mean());
     for (int set = 0; set <= o.updates; ++set) {
       const Eigen::MatrixXd thetas = policy.sample(o.episodes, rng);
       std::vector<std::uint64_t> seeds;
       for (int e = 0; e < o.episodes; ++e) seeds.push_back(episode_seed(seed, run, set, e));
-      const auto results = run_episodes(runner, thetas, seeds, o.threads);
+      const auto results = run_episodes(runner, thetas, seeds, o.threads, o.cancel);
       SetStats& stats = result.sets[static_cast<std::size_t>(set)];
       double sum = 0;
       for (const auto& r : results) {
@@ -107,6 +111,7 @@ LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, co
         const learning::RepsUpdate up = learning::reps_update(thetas, rewards, ro);
         stats.kl.push_back(up.kl);
         policy = up.policy();
+        if (o.on_policy) o.on_policy(run, set + 1, policy.mean());
       }
       if (progress) progress(run, set, stats);
     }
@@ -114,7 +119,7 @@ LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, co
     // Baseline on the first set's seeds: the demonstrated movement without feedback.
     std::vector<std::uint64_t> seeds;
     for (int e = 0; e < o.episodes; ++e) seeds.push_back(episode_seed(seed, run, 0, e));
-    const auto zero = run_episodes(runner, Eigen::MatrixXd::Zero(o.episodes, n), seeds, o.threads);
+    const auto zero = run_episodes(runner, Eigen::MatrixXd::Zero(o.episodes, n), seeds, o.threads, o.cancel);
     zero_means.push_back(rewards_for_update(zero).mean());
     result.episodes_run += o.episodes;
   }

@@ -9,7 +9,9 @@
 // worst reward of its set's successful episodes minus one standard deviation of them (at least
 // 1), so it carries the least weight without distorting the temperature; a set where every
 // episode failed stops the run with an error.
+#include <atomic>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,15 @@ struct LearnOptions {
   double epsilon = 0.5;      // REPS KL bound per update
   int threads = 1;
   EpisodeOptions episode;
+  // Hooks for interactive front ends (the studio); they change no result. `cancel` is read before
+  // every episode: once it is true no new episode starts and learn_feedback throws LearnCancelled.
+  const std::atomic<bool>* cancel = nullptr;
+  // Called with the policy mean before the first set of every run and after every update.
+  std::function<void(int run, int set, const Eigen::VectorXd& policy_mean)> on_policy;
+};
+
+struct LearnCancelled : std::runtime_error {
+  LearnCancelled() : std::runtime_error("learning cancelled") {}
 };
 
 struct SetStats {
@@ -53,9 +64,11 @@ using LearnProgress = std::function<void(int run, int set, const SetStats& parti
 LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, const LearnOptions& options,
                            std::uint64_t seed, const LearnProgress& progress = {});
 
-// Evaluates `thetas` (rows) as episodes on `threads` threads; results in row order.
+// Evaluates `thetas` (rows) as episodes on `threads` threads; results in row order. With `cancel`
+// set to true, no further episode starts and LearnCancelled is thrown once the running ones end.
 std::vector<EpisodeResult> run_episodes(const EpisodeRunner& runner, const Eigen::MatrixXd& thetas,
-                                        const std::vector<std::uint64_t>& seeds, int threads);
+                                        const std::vector<std::uint64_t>& seeds, int threads,
+                                        const std::atomic<bool>* cancel = nullptr);
 
 // The rewards REPS sees for a set (failed episodes replaced as described above).
 Eigen::VectorXd rewards_for_update(const std::vector<EpisodeResult>& results);
