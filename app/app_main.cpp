@@ -236,7 +236,7 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
     glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     renderer->draw(studio->session().world(), studio->camera(), vp_fb, fb.y(), studio->render_options(),
-                   studio->monitor().latest());
+                   studio->shown_frame());
     if (profile) glFinish();
     const SteadyClock::time_point scene_end = SteadyClock::now();
     glViewport(0, 0, fb.x(), fb.y());

@@ -38,6 +38,7 @@ struct ViewSettings {
   bool shadows = true;
   bool grid = true;
   bool show_help = false;
+  bool show_localization = true;  // the localization panel's poses over the heat maps
 };
 
 struct FrameInput {

@@ -176,6 +176,10 @@ CellRect HeatmapLayout::cell(int pad, int index) const {
   return {x0, y0, x0 + scale_ * pitch.x(), y0 + scale_ * pitch.y()};
 }
 
+Eigen::Vector2d HeatmapLayout::canvas_point(const Eigen::Vector2d& hand_m) const {
+  return {offset_x_ + scale_ * (hand_m.x() - x_min_), offset_y_ + scale_ * (hand_m.y() - y_min_)};
+}
+
 CellRect HeatmapLayout::pad_outline(int pad) const {
   CellRect r{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
              -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};

@@ -93,6 +93,8 @@ class HeatmapLayout {
   HeatmapLayout(const SensorLayout& layout, double width_px, double height_px);
   [[nodiscard]] CellRect cell(int pad, int index) const;    // index = row * cols + col
   [[nodiscard]] CellRect pad_outline(int pad) const;
+  // A hand-plane point (metres) on the canvas (pixels): for poses drawn over the maps.
+  [[nodiscard]] Eigen::Vector2d canvas_point(const Eigen::Vector2d& hand_m) const;
   // The cell of `pad` under canvas point (x, y), or nullopt.
   [[nodiscard]] std::optional<int> cell_at(int pad, double x, double y) const;
   [[nodiscard]] double pixels_per_metre() const { return scale_; }

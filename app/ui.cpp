@@ -27,16 +27,9 @@ UiLayout compute_layout(int width, int height) {
 StudioUi::StudioUi() {
   left_.push_back(make_simulation_panel());
   left_.push_back(make_gripper_panel());
-  // Later issues replace these with real panels (one file each in app/panels/).
-  left_.push_back(make_placeholder_panel(
-      "Recording", "Record, save and replay demonstrations and build skills: arrives with the recording issue "
-                   "(same code path and files as tactus-headless teach / skill build)."));
-  left_.push_back(make_placeholder_panel(
-      "Learning", "REPS on the tactile feedback weights in background threads, live reward plot: arrives with the "
-                  "learning issue."));
-  left_.push_back(make_placeholder_panel(
-      "Localization", "Grasp a tool at a random or chosen pose and estimate its in-hand pose over the heat map: "
-                      "arrives with the localization issue."));
+  left_.push_back(make_recording_panel());
+  left_.push_back(make_learning_panel());
+  left_.push_back(make_localization_panel());
   right_.push_back(make_tactile_panel());
 }
 

@@ -26,6 +26,9 @@ class Panel {
 std::unique_ptr<Panel> make_simulation_panel();
 std::unique_ptr<Panel> make_gripper_panel();
 std::unique_ptr<Panel> make_tactile_panel();
+std::unique_ptr<Panel> make_recording_panel();
+std::unique_ptr<Panel> make_learning_panel();
+std::unique_ptr<Panel> make_localization_panel();
 // A greyed-out panel saying what will come and from which issue.
 std::unique_ptr<Panel> make_placeholder_panel(std::string title, std::string note);
 

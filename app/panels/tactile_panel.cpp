@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <cstdio>
 
+#include <cmath>
+
 #include "app/panels/panel.hpp"
+#include "app/panels/plot.hpp"
 #include "app/studio.hpp"
 #include "app/tactile_monitor.hpp"
 #include "engine/render/colormap.hpp"
@@ -26,7 +29,12 @@ class TactilePanel final : public Panel {
   void draw(PanelContext& ctx) override {
     Studio& s = ctx.studio;
     TactileMonitor& m = s.monitor();
-    const sensors::TactileFrame* f = m.latest();
+    const sensors::TactileFrame* f = s.shown_frame();
+    if (const Replay* r = s.recording().replay()) {
+      ImGui::TextColored(ImVec4(0.5f, 0.8f, 1.0f, 1.0f), "replay: %s  %.2f / %.2f s",
+                         s.recording().demos()[static_cast<std::size_t>(r->demo)].path.filename().string().c_str(), r->t_s,
+                         r->duration_s());
+    }
     if (f == nullptr || !f->pressure.layout) {
       ImGui::TextDisabled("waiting for the first tactile frame (the simulation is paused?)");
       return;
@@ -64,6 +72,7 @@ class TactilePanel final : public Panel {
         dl->AddRect(ImVec2(o.x + float(r.x0), o.y + float(r.y0)), ImVec2(o.x + float(r.x1), o.y + float(r.y1)),
                     IM_COL32(255, 255, 255, 110), 0.0f, 0, 1.0f);
       }
+      draw_poses(s, geo, o, dl);
       if (ImGui::IsItemHovered()) {
         const ImVec2 mp = ImGui::GetIO().MousePos;
         if (const auto cell = geo.cell_at(pad, mp.x - o.x, mp.y - o.y)) {
@@ -114,6 +123,8 @@ class TactilePanel final : public Panel {
     ImGui::Text("accel jaw 1  %+.2f %+.2f %+.2f g", f->accel_g[1].x(), f->accel_g[1].y(), f->accel_g[1].z());
     ImGui::Text("tool/gripper on the surface %.1f N", m.latest_surface_contact_n());
 
+    draw_skill_run(s, avail);
+
     const float ph = 38.0f;
     plot("opening", m.opening_mm, "%.1f mm", ph, avail);
     plot("|accel| jaw 0", m.accel0_g, "%.2f g", ph, avail);
@@ -123,6 +134,51 @@ class TactilePanel final : public Panel {
   }
 
  private:
+  // The localization panel's grasp: truth, estimate and second mode as the object's frame (a dot
+  // at its origin, a line along its x axis: the handle direction) over both maps.
+  static void draw_poses(Studio& s, const HeatmapLayout& geo, ImVec2 o, ImDrawList* dl) {
+    const auto& shown = s.localization().shown();
+    if (!shown || !s.view().show_localization) return;
+    auto pose_marker = [&](double x_m, double y_m, double theta_rad, ImU32 color, float radius) {
+      const Eigen::Vector2d c = geo.canvas_point({x_m, y_m});
+      const Eigen::Vector2d tip = geo.canvas_point({x_m + 0.04 * std::cos(theta_rad), y_m + 0.04 * std::sin(theta_rad)});
+      const ImVec2 a(o.x + float(c.x()), o.y + float(c.y())), b(o.x + float(tip.x()), o.y + float(tip.y()));
+      dl->AddLine(a, b, color, 2.0f);
+      dl->AddCircle(a, radius, color, 16, 2.0f);
+    };
+    const auto& t = shown->truth;
+    pose_marker(0.01 * t.x_cm, 0.01 * t.y_cm, t.angle_deg * 3.14159265358979 / 180.0, IM_COL32(80, 255, 80, 255), 6.0f);
+    if (shown->estimate && shown->estimate->valid) {
+      const auto& modes = shown->estimate->modes;
+      if (modes.size() > 1) pose_marker(modes[1].pose.x, modes[1].pose.y, modes[1].pose.theta, IM_COL32(255, 170, 60, 220), 4.0f);
+      pose_marker(shown->estimate->pose.x, shown->estimate->pose.y, shown->estimate->pose.theta, IM_COL32(255, 60, 200, 255), 5.0f);
+    }
+  }
+
+  // During (and after) a skill run: each component's desired (dashed) and sensed trajectory.
+  static void draw_skill_run(Studio& s, float width) {
+    const SkillRunController& run = s.skill_run();
+    if (run.components() == 0) return;
+    ImGui::Separator();
+    if (run.running()) {
+      ImGui::Text("skill run '%s': %.0f %%", run.label().c_str(), 100.0 * run.progress());
+    } else {
+      ImGui::Text("last skill run '%s'", run.label().c_str());
+    }
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.55f, 0.8f, 1.0f, 1.0f), "sensed");
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "- - desired");
+    for (int c = 0; c < run.components(); ++c) {
+      ImGui::Text("component %d (normalized)", c + 1);
+      ImGui::PushID(c);
+      plot_overlaid("##run", {{&run.sensed()[static_cast<std::size_t>(c)], IM_COL32(140, 205, 255, 255), false},
+                              {&run.desired()[static_cast<std::size_t>(c)], IM_COL32(255, 190, 80, 255), true}},
+                    ImVec2(width, 48.0f));
+      ImGui::PopID();
+    }
+  }
+
   static void plot(const char* label, const Series& series, const char* fmt, float height, float width) {
     char overlay[64];
     char value[32];

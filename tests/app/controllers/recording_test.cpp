@@ -1,0 +1,153 @@
+// The recording controller without a window: a take is streamed to disk (readable while it is
+// still being recorded), saved as demo_NN.jsonl or discarded, and replayed on its timeline.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "algorithms/common/error.hpp"
+#include "app/studio.hpp"
+#include "engine/io/recording.hpp"
+
+namespace tactus::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Recording : public ::testing::Test {
+ protected:
+  Recording() : dir(fs::temp_directory_path() / ("tactus_app_rec_" + std::to_string(::getpid()) + "_" + test_name())),
+                studio(make_options()) {}
+  ~Recording() override { fs::remove_all(dir); }
+  static std::string test_name() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
+  StudioOptions make_options() {
+    fs::remove_all(dir);
+    StudioOptions o;
+    o.scene = "scrape";
+    o.recording.dir = dir;
+    o.recording.flush_interval_s = 0.5;
+    o.clock = [this] { return now; };
+    return o;
+  }
+  // One UI frame that steps no physics (the test steps explicitly), with `wall_dt_s` passing.
+  void ui_frame(double wall_dt_s = 0.0) {
+    now += wall_dt_s;
+    studio.session().set_running(false);
+    FrameInput in;
+    in.viewport = {300, 0, 600, 800};
+    in.wall_dt_s = wall_dt_s;
+    studio.frame(in);
+  }
+  void tactile_frames(int n) { studio.session().step(20 * n); }  // 1 kHz physics, 50 Hz frames
+
+  fs::path dir;
+  double now = 0.0;
+  Studio studio;
+};
+
+TEST_F(Recording, TheTakeOnDiskIsReadableWhileItIsRecorded) {
+  RecordingController& rec = studio.recording();
+  studio.post(intent::ToggleRecording{});
+  ui_frame();
+  ASSERT_EQ(rec.state(), TakeState::kRecording);
+  const fs::path take = rec.take_path();
+  EXPECT_EQ(take.filename(), "take_00.jsonl");
+  tactile_frames(30);
+  ui_frame(0.6);  // past the flush interval: everything recorded so far is on disk
+  EXPECT_GE(rec.flushes(), 1);
+  // Read the file as another process would after a SIGKILL now: the header and all 30 frames.
+  const io::Recording mid = io::read_recording(take);
+  EXPECT_EQ(mid.header.source, "person");
+  EXPECT_EQ(mid.header.task, "scrape");
+  EXPECT_EQ(mid.header.scene, "scrape");
+  EXPECT_FALSE(mid.truncated);
+  ASSERT_EQ(mid.frames.size(), 30u);
+  EXPECT_EQ(rec.take_frames(), 30);
+  // The held spatula presses on the pads; the simulator's in-hand pose is recorded with each frame.
+  EXPECT_GT(mid.frames.back().sensors.pressure.pressure_kpa.maxCoeff(), 0.0);
+  EXPECT_TRUE(mid.frames.back().object_in_hand.has_value());
+  EXPECT_GT(mid.frames.back().sensors.t, mid.frames.front().sensors.t);
+  ASSERT_EQ(rec.timeline().t_s.size(), 30u);
+
+  tactile_frames(20);
+  studio.post(intent::StopRecording{});
+  ui_frame();
+  EXPECT_EQ(rec.state(), TakeState::kStopped);
+  EXPECT_EQ(io::read_recording(take).frames.size(), 50u);  // closed: complete
+  studio.post(intent::SaveTake{});
+  ui_frame();
+  EXPECT_EQ(rec.state(), TakeState::kIdle);
+  EXPECT_FALSE(fs::exists(take));
+  ASSERT_EQ(rec.demos().size(), 1u);
+  EXPECT_EQ(rec.demos()[0].path, dir / "demo_00.jsonl");
+  EXPECT_EQ(rec.demos()[0].frames, 50);
+  EXPECT_EQ(io::read_recording(dir / "demo_00.jsonl").frames.size(), 50u);
+}
+
+TEST_F(Recording, DiscardDeletesTheTakeAndNumbersNeverCollide) {
+  RecordingController& rec = studio.recording();
+  rec.start();
+  tactile_frames(5);
+  rec.save();
+  rec.start();
+  EXPECT_EQ(rec.take_path().filename(), "take_01.jsonl");
+  tactile_frames(5);
+  const fs::path take = rec.take_path();
+  studio.post(intent::DiscardTake{});
+  ui_frame();
+  EXPECT_FALSE(fs::exists(take));
+  EXPECT_EQ(rec.state(), TakeState::kIdle);
+  EXPECT_EQ(rec.demos().size(), 1u);
+  // Saving and discarding do nothing without a take.
+  EXPECT_FALSE(rec.save().has_value());
+  rec.discard();
+  EXPECT_EQ(rec.demos().size(), 1u);
+}
+
+TEST_F(Recording, ResettingTheSceneEndsTheTakeWithItsWorld) {
+  RecordingController& rec = studio.recording();
+  rec.start();
+  tactile_frames(7);
+  studio.post(intent::ResetScene{});
+  ui_frame();
+  EXPECT_EQ(rec.state(), TakeState::kStopped);
+  tactile_frames(7);  // the new world's frames do not go into the old take
+  EXPECT_EQ(io::read_recording(rec.take_path()).frames.size(), 7u);
+}
+
+TEST_F(Recording, ReplayShowsTheRecordedFramesOnTheTimeline) {
+  RecordingController& rec = studio.recording();
+  rec.start();
+  tactile_frames(40);
+  rec.save();
+  const io::Recording saved = io::read_recording(rec.demos()[0].path);
+  rec.open_replay(0);
+  ASSERT_NE(rec.replay(), nullptr);
+  EXPECT_EQ(rec.replay()->frame_index(), 0);
+  EXPECT_EQ(studio.shown_frame(), rec.replay_frame());  // the heat maps show the replay
+  ui_frame(0.1);  // 100 ms of replay at 50 Hz: frame 5
+  EXPECT_EQ(rec.replay()->frame_index(), 5);
+  EXPECT_EQ(rec.replay_frame()->pressure.pressure_kpa, saved.frames[5].sensors.pressure.pressure_kpa);
+  for (int i = 0; i < 20; ++i) ui_frame(0.1);  // runs to the end and stops there
+  EXPECT_FALSE(rec.replay()->playing);
+  EXPECT_EQ(rec.replay()->frame_index(), 39);
+  rec.close_replay();
+  EXPECT_EQ(studio.shown_frame(), studio.monitor().latest());
+  EXPECT_THROW(rec.open_replay(3), InputError);
+}
+
+TEST_F(Recording, AnUnwritableFolderIsAClearError) {
+  RecordingSettings s;
+  s.dir = "/proc/tactus-no-such-folder";
+  RecordingController rec(studio.session(), s, [] { return 0.0; });
+  try {
+    rec.start();
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/proc/tactus-no-such-folder"), std::string::npos);
+  }
+  EXPECT_EQ(rec.state(), TakeState::kIdle);
+}
+
+}  // namespace
+}  // namespace tactus::app
