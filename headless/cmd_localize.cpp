@@ -34,6 +34,9 @@ std::vector<OptionSpec> method_options() {
       {"--relative-pose", "patch|hand", "voting: relative poses in the patch's frame or, as the thesis writes, in hand axes (default patch)"},
       {"--grid-rotations", "1|2|4", "voting: also store each training patch turned by quarter/half turns (default 4; 1 with --relative-pose hand)"},
       {"--mean-shift-starts", "N", "voting, phor: mean-shift starts, 0 = from every particle, 0 .. 1000000 (default 64)"},
+      {"--angle-prior", "training|any", "every method: only angles within the margin of a training grasp's angle are reachable (default training; any = the thesis)"},
+      {"--angle-margin-deg", "M", "margin of the reachable angles beyond the training angles, 0 .. 180 (default 20)"},
+      {"--angle-gap-deg", "G", "gaps between neighbouring training angles up to G wide are reachable too, 0 .. 360 (default 120)"},
       {"--icp-init", "identity|centroid|multistart", "icp: initialization (default multistart; identity is the thesis's)"},
       {"--icp-starts", "N", "icp: rotations tried by multistart, 1 .. 360 (default 12)"},
       {"--icp-weight", "W", "icp: appearance weight w, cm per kPa, 0 .. 1000 (default 0.001)"},
@@ -81,6 +84,13 @@ tasks::LocalizationSetup setup_from(const Args& args, loc::Method method) {
   p.mean_shift.max_starts = starts;
   p.codebook_size = static_cast<int>(args.integer_or("--codebook", 32, 1, 10000));
   p.particles = static_cast<int>(args.integer_or("--particles", 1000, 10, 100000));
+  loc::AnglePriorParams prior;
+  prior.from_training = args.choice_or("--angle-prior", {"training", "any"}, "training") == "training";
+  prior.margin_rad = deg_to_rad(args.number_or("--angle-margin-deg", 20.0, 0.0, 180.0));
+  prior.fill_gap_rad = deg_to_rad(args.number_or("--angle-gap-deg", 120.0, 0.0, 360.0));
+  v.prior = prior;
+  p.prior = prior;
+  s.params.icp.prior = prior;
   auto& i = s.params.icp;
   i.init = loc::icp_init_from_name(args.choice_or("--icp-init", {"identity", "centroid", "multistart"}, "multistart"));
   i.starts = static_cast<int>(args.integer_or("--icp-starts", 12, 1, 360));

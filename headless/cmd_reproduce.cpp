@@ -90,7 +90,7 @@ Json timeseries_json(const tasks::TimeseriesReproduction& rep, const fs::path& b
 // Everything `reproduce all` runs, with the thesis's counts or the tiny ones of --quick.
 struct AllConfig {
   bool quick = false;
-  tasks::LocalizationTablesOptions localization;
+  tasks::LocalizationReproductionOptions localization;  // `reproduce localization`'s defaults
   tasks::TimeseriesReproductionOptions timeseries;
   int demos = 4;
   tasks::SkillBuildOptions skill;
@@ -110,7 +110,7 @@ AllConfig make_config(bool quick, int threads) {
   c.learn.threads = threads;
   if (quick) {
     c.localization.objects = {"screwdriver", "tape"};
-    c.localization.grasps.count = 8;
+    c.localization.grasps_per_object = 8;
     c.localization.group_size = 4;
     c.timeseries.actions.count = 3;
     c.timeseries.grasps.count = 10;
@@ -165,64 +165,27 @@ std::string now_utc() {
 
 // ------------------------------------------------------------------ the report
 
-std::string localization_section(const tasks::LocalizationTables& t, const AllConfig& c) {
+std::string localization_section(const tasks::LocalizationTables& t) {
+  // The tables are `reproduce localization`'s (engine/tasks/localization_reproduction.hpp).
+  const auto& r = t.result;
   std::string s = "## 1. In-hand localization (thesis 4.2, Tables 4.1 and 4.2)\n\n";
-  s += "Simulated grasp datasets: " + std::to_string(c.localization.grasps.count) +
+  s += "Simulated grasp datasets: " + std::to_string(r.options.grasps_per_object) +
        " grasps per object at random reachable poses (the object files' ranges), grip force " +
-       fixed(c.localization.grasps.grip_force_n, 0) + " N, one frame after settling. Cells: ours (thesis). " +
+       fixed(r.options.grip_force_n, 0) + " N, one frame after settling. Cells: ours (thesis). " +
        "Position error in cm, angle error in degrees, mean absolute over the trials. Leave-ten-out maps the " +
        "held-out grasps into one frame by their true relative poses (docs/localization.md).\n\n";
-  const auto& methods = c.localization.methods;
-  for (int table = 0; table < 2; ++table) {
-    const auto& thesis = table == 0 ? tasks::thesis_table_4_1() : tasks::thesis_table_4_2();
-    s += table == 0 ? "**Table 4.1 analogue: leave-one-out.**\n\n"
-                    : "**Table 4.2 analogue: leave-" + std::to_string(c.localization.group_size) + "-out.**\n\n";
-    std::vector<std::string> header = {"object"};
-    for (auto m : methods) {
-      header.push_back(loc::method_name(m) + " pos");
-      header.push_back(loc::method_name(m) + " angle");
-    }
-    std::vector<std::vector<std::string>> rows;
-    std::vector<double> sum_ours(2 * methods.size(), 0.0), sum_thesis(2 * methods.size(), 0.0);
-    int n_thesis = 0;
-    const std::size_t n_obj = c.localization.objects.size();
-    for (std::size_t i = 0; i < n_obj; ++i) {
-      const auto& name = t.rows[i * methods.size()].object;
-      const auto th = tasks::thesis_row(thesis, name);
-      if (th) ++n_thesis;
-      std::vector<std::string> row = {name};
-      for (std::size_t m = 0; m < methods.size(); ++m) {
-        const auto& r = t.rows[i * methods.size() + m];
-        const double pos = table == 0 ? r.loo_position_cm : r.l10o_position_cm;
-        const double ang = table == 0 ? r.loo_angle_deg : r.l10o_angle_deg;
-        sum_ours[2 * m] += pos / static_cast<double>(n_obj);
-        sum_ours[2 * m + 1] += ang / static_cast<double>(n_obj);
-        const std::string tp = th ? " (" + fixed(th->position_cm(methods[m]), 2) + ")" : "";
-        const std::string ta = th ? " (" + fixed(th->angle_deg(methods[m]), 2) + ")" : "";
-        if (th) {
-          sum_thesis[2 * m] += th->position_cm(methods[m]);
-          sum_thesis[2 * m + 1] += th->angle_deg(methods[m]);
-        }
-        row.push_back(fixed(pos, 2) + tp);
-        row.push_back(fixed(ang, 2) + ta);
-      }
-      rows.push_back(row);
-    }
-    std::vector<std::string> avg = {"average"};
-    for (std::size_t k = 0; k < sum_ours.size(); ++k) {
-      // The thesis's average covers its five objects; shown only when all five are here.
-      const bool all = n_thesis == 5 && n_obj == 5;
-      avg.push_back(fixed(sum_ours[k], 2) + (all ? " (" + fixed(sum_thesis[k] / 5.0, 2) + ")" : ""));
-    }
-    rows.push_back(avg);
-    s += tasks::markdown_table(header, rows) + "\n";
-  }
+  s += "**Table 4.1 analogue: leave-one-out.**\n\n" +
+       tasks::localization_table_markdown(r, tasks::CrossValidation::kLeaveOneOut) + "\n";
+  s += "**Table 4.2 analogue: leave-" + std::to_string(r.options.group_size) + "-out.**\n\n" +
+       tasks::localization_table_markdown(r, tasks::CrossValidation::kLeaveGroupOut) + "\n";
   std::string cells;
   for (std::size_t i = 0; i < t.mean_active_cells.size(); ++i) {
-    cells += (i ? ", " : "") + c.localization.objects[i] + " " + fixed(t.mean_active_cells[i], 1);
+    cells += (i ? ", " : "") + r.objects[i].object + " " + fixed(t.mean_active_cells[i], 1);
   }
   s += "Pressed cells per grasp (both pads, mean): " + cells + " (thesis: 11 to 32 observations per grip).\n\n";
-  s += "Raw: `localization/tables.csv`, `localization/tables.json`, datasets `localization/grasps_*.jsonl`.\n\n";
+  s += "Raw: `localization/tables.csv`, `localization/tables.json`, `localization/table_4_1.csv`, "
+       "`localization/table_4_2.csv`, datasets `localization/grasps_*.jsonl`, aligned clouds "
+       "`localization/fig_2_3_aligned_clouds.png`.\n\n";
   return s;
 }
 
@@ -367,12 +330,16 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
   progress("reproduce: 1/4 localization tables");
   tasks::PartClock clock1("localization tables (grasp datasets, PHOR / voting / ICP, loo and l10o)");
   const fs::path loc_dir = make_dir(dir / "localization", "--out");
-  const auto tables = tasks::reproduce_localization_tables(c.localization, part_seed(1), loc_dir, progress);
+  tasks::LocalizationReproductionOptions loc_options = c.localization;
+  loc_options.seed = part_seed(1);
+  loc_options.progress = progress;
+  const auto tables = tasks::reproduce_localization_tables(loc_options, loc_dir);
   {
+    const auto& table_rows = tables.result.rows;
     Json rows = Json::array();
-    Eigen::MatrixXd csv(static_cast<Eigen::Index>(tables.rows.size()), 6);
-    for (std::size_t i = 0; i < tables.rows.size(); ++i) {
-      const auto& r = tables.rows[i];
+    Eigen::MatrixXd csv(static_cast<Eigen::Index>(table_rows.size()), 6);
+    for (std::size_t i = 0; i < table_rows.size(); ++i) {
+      const auto& r = table_rows[i];
       rows.push_back({{"object", r.object}, {"method", loc::method_name(r.method)},
                       {"loo_position_cm", r.loo_position_cm}, {"loo_angle_deg", r.loo_angle_deg},
                       {"l10o_position_cm", r.l10o_position_cm}, {"l10o_angle_deg", r.l10o_angle_deg}});
@@ -381,11 +348,13 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
           r.loo_angle_deg, r.l10o_position_cm, r.l10o_angle_deg;
     }
     Json lj;
-    lj["grasps_per_object"] = c.localization.grasps.count;
+    lj["grasps_per_object"] = c.localization.grasps_per_object;
+    lj["seed"] = loc_options.seed;
+    lj["same_as"] = tasks::localization_reproduction_command(loc_options);
     lj["group_size"] = c.localization.group_size;
     lj["objects"] = c.localization.objects;
     lj["rows"] = rows;
-    lj["source"] = "engine/tasks/reproduction.hpp reproduce_localization_tables (localization_table_row)";
+    lj["source"] = "engine/tasks/localization_reproduction.hpp reproduce_localization (as reproduce localization)";
     io::write_file_atomic(loc_dir / "tables.json", lj.dump(1) + "\n");
     // Numeric CSV: object and method as indices into tables.json's "objects" and (phor 2, voting 0, icp 1).
     io::write_csv_atomic(loc_dir / "tables.csv",
@@ -511,7 +480,7 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
   for (const auto& p : out.parts) trows.push_back({p.part, fixed(p.wall_s, 1), fixed(p.cpu_s, 1)});
   trows.push_back({"**total**", "**" + fixed(all.wall_s, 1) + "**", "**" + fixed(all.cpu_s, 1) + "**"});
   md += tasks::markdown_table({"part", "wall (s)", "CPU, all threads (s)"}, trows) + "\n";
-  md += localization_section(tables, c);
+  md += localization_section(tables);
   md += timeseries_section(ts, c);
   md += skill_section(skill, build_report, c);
   md += learning_section(learned, skill, c);

@@ -24,6 +24,7 @@ const std::vector<Command>& all_commands() {
       localize_fit_command(),
       localize_infer_command(),
       localize_synth_command(),
+      reproduce_localization_command(),
       actions_command(),
       reproduce_all_command(),
       reproduce_timeseries_command(),

@@ -24,6 +24,7 @@ Command localize_command();         // cmd_localize.cpp: cross-validate in-hand 
 Command localize_fit_command();     // cmd_localize.cpp: fit and save a localization model
 Command localize_infer_command();   // cmd_localize.cpp: apply a saved model to grasps
 Command localize_synth_command();   // cmd_localize.cpp: synthetic grasp dataset
+Command reproduce_localization_command();  // cmd_reproduce_localization.cpp: Tables 4.1/4.2, Fig. 2.3
 Command actions_command();             // cmd_actions.cpp: in-hand push / pull recordings
 Command reproduce_all_command();       // cmd_reproduce.cpp: every experiment, one report
 Command reproduce_timeseries_command();  // cmd_reproduce.cpp: the time-series experiment (Fig. 4.3)

@@ -30,7 +30,7 @@ Eigen::VectorXd joint_vector(const Eigen::Vector2d& p_m, const Appearance& a, do
 }  // namespace
 
 IcpModel make_icp_model(const IcpParams& params, Eigen::Matrix2Xd points_m,
-                        Eigen::MatrixXd appearances_kpa) {
+                        Eigen::MatrixXd appearances_kpa, ReachableAngles reachable) {
   check_params(params);
   if (appearances_kpa.rows() != kPatchCells || appearances_kpa.cols() != points_m.cols()) {
     throw std::invalid_argument("icp model: " + std::to_string(points_m.cols()) + " points but " +
@@ -50,6 +50,7 @@ IcpModel make_icp_model(const IcpParams& params, Eigen::Matrix2Xd points_m,
   m.points_m = std::move(points_m);
   m.appearances_kpa = std::move(appearances_kpa);
   m.joint = NearestNeighbors(std::move(joint));
+  m.reachable = std::move(reachable);
   return m;
 }
 
@@ -67,7 +68,7 @@ IcpModel fit_icp(const std::vector<TrainingGrasp>& grasps, const IcpParams& para
       ++j;
     }
   }
-  return make_icp_model(params, std::move(pts), std::move(app));
+  return make_icp_model(params, std::move(pts), std::move(app), ReachableAngles::from_training(grasps, params.prior));
 }
 
 IcpAlignment icp_align(const IcpModel& model, const std::vector<Observation>& observations,
@@ -109,9 +110,12 @@ std::vector<Se2> icp_starts(const IcpModel& model, const std::vector<Observation
   for (const auto& o : observations) c += o.position_m;
   c /= static_cast<double>(observations.size());
   const int count = p.init == IcpInit::kCentroid ? 1 : p.starts;
+  // T maps the hand plane into the object frame: its angle is minus the object's.
+  std::vector<double> angles{0.0};
+  if (count > 1) angles = model.reachable.spread(count);
   std::vector<Se2> starts;
-  for (int k = 0; k < count; ++k) {
-    const double phi = wrap_angle(2.0 * kPi * k / count);
+  for (double object_angle : angles) {
+    const double phi = count > 1 ? wrap_angle(-object_angle) : 0.0;
     // Turn by phi about the observed centroid, then move it onto the model centroid.
     const Se2 turn{0.0, 0.0, phi};
     const Eigen::Vector2d t = model.centroid_m - turn.apply(c);
@@ -150,6 +154,7 @@ PoseEstimate infer_icp(const IcpModel& model, const std::vector<ObservedGrasp>& 
     }
     if (!merged) est.modes.push_back(e);
   }
+  model.reachable.rank(est.modes);
   est.valid = true;
   est.pose = est.modes.front().pose;
   return est;

@@ -17,12 +17,16 @@
 //   centroid    T translates the observed centroid onto the model centroid.
 //   multistart  the centroid start turned by `starts` equally spaced angles about the observed
 //               centroid; every start is run and the alignments ranked by mean distance.
+// With the reachable-angle prior (prior.from_training, default on; reachable_angles.hpp) the
+// multistart angles are spread over the reachable object angles only, and alignments whose object
+// angle is reachable rank before the others.
 #include <Eigen/Core>
 #include <vector>
 
 #include "algorithms/localization/grasp_observations.hpp"
 #include "algorithms/localization/nearest_neighbors.hpp"
 #include "algorithms/localization/pose_estimate.hpp"
+#include "algorithms/localization/reachable_angles.hpp"
 
 namespace tactus::localization {
 
@@ -38,6 +42,7 @@ struct IcpParams {
   // Distinct alignments closer than this are one mode.
   double merge_position_m = 0.01;
   double merge_angle_rad = 0.17453292519943295;
+  AnglePriorParams prior;
 };
 
 struct IcpModel {
@@ -46,6 +51,7 @@ struct IcpModel {
   Eigen::MatrixXd appearances_kpa;     // 9 x N
   NearestNeighbors joint;              // [position_cm; w * appearance] per point
   Eigen::Vector2d centroid_m = Eigen::Vector2d::Zero();
+  ReachableAngles reachable;           // from the training grasps (every angle: no restriction)
 
   [[nodiscard]] int size() const { return static_cast<int>(points_m.cols()); }
 };
@@ -58,7 +64,7 @@ struct IcpAlignment {
 
 IcpModel fit_icp(const std::vector<TrainingGrasp>& grasps, const IcpParams& params);
 IcpModel make_icp_model(const IcpParams& params, Eigen::Matrix2Xd points_m,
-                        Eigen::MatrixXd appearances_kpa);
+                        Eigen::MatrixXd appearances_kpa, ReachableAngles reachable = {});
 
 // One ICP run of the observations (already in the common frame) from `start`.
 IcpAlignment icp_align(const IcpModel& model, const std::vector<Observation>& observations,

@@ -134,6 +134,7 @@ PhorModel fit_phor(const std::vector<TrainingGrasp>& grasps, const PhorParams& p
   const PoseEstimate top = infer_phor(m, scene, rng);
   if (!top.valid) throw std::logic_error("phor: no top belief from the training observations");
   m.correction = top.pose.inverse();
+  m.reachable = ReachableAngles::from_training(grasps, params.prior);
   return m;
 }
 
@@ -206,6 +207,7 @@ PoseEstimate infer_phor(const PhorModel& m, const std::vector<ObservedGrasp>& gr
   if (top.empty() || top.total_weight() <= 0.0) return est;
   est.modes = find_modes(top, m.params.mean_shift);
   for (auto& mode : est.modes) mode.pose = mode.pose * m.correction;
+  m.reachable.rank(est.modes);
   if (est.modes.empty()) return est;
   est.valid = true;
   est.pose = est.modes.front().pose;

@@ -27,7 +27,9 @@
 //  - a message child -> parent is `particles` draws x_c * r, x_c from the child's belief and r
 //    from the compatibility potential; a parent's belief is the product of its incoming messages,
 //    by importance sampling from their equal mixture (weights prod m / mixture, in log space);
-//  - the modes of the top belief, each composed with the correction, are the pose hypotheses.
+//  - the modes of the top belief, each composed with the correction, are the pose hypotheses;
+//    with the reachable-angle prior (prior.from_training, default on; reachable_angles.hpp) the
+//    reachable ones rank first.
 // Draws (steps 3 and every message and proposal) pick particles by weight without adding kernel
 // noise: each hop would otherwise add a bandwidth of noise, which the rotation of the relative
 // offsets turns into centimetres of position noise per hop. The kernels still smooth every density
@@ -40,6 +42,7 @@
 #include "algorithms/localization/kde_se2.hpp"
 #include "algorithms/localization/mean_shift.hpp"
 #include "algorithms/localization/pose_estimate.hpp"
+#include "algorithms/localization/reachable_angles.hpp"
 
 namespace tactus::localization {
 
@@ -52,6 +55,7 @@ struct PhorParams {
   int particles = 1000;  // per meta-feature density, message and belief
   Se2Bandwidth bandwidth{0.01, 0.2617993877991494};  // 1 cm, 15 degrees: every kernel
   MeanShiftParams mean_shift;
+  AnglePriorParams prior;
 };
 
 struct PhorNode {
@@ -65,6 +69,7 @@ struct PhorModel {
   Eigen::MatrixXd codebook_kpa;     // 9 x k; primitive feature i is node i
   std::vector<PhorNode> nodes;      // children always before their parent; the last is the top
   Se2 correction;                   // reference frame in the top feature's frame
+  ReachableAngles reachable;        // from the training grasps (every angle: no restriction)
 
   [[nodiscard]] int primitive_count() const { return static_cast<int>(codebook_kpa.cols()); }
   [[nodiscard]] int top() const { return static_cast<int>(nodes.size()) - 1; }

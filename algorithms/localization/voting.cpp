@@ -37,7 +37,8 @@ Appearance rotate_patch(const Appearance& patch, int quarter_turns) {
 }
 
 VotingModel make_voting_model(const VotingParams& params, Eigen::MatrixXd appearances_kpa,
-                              Eigen::Matrix2Xd rel_position_m, std::vector<double> rel_theta) {
+                              Eigen::Matrix2Xd rel_position_m, std::vector<double> rel_theta,
+                              ReachableAngles reachable) {
   check_params(params);
   const auto n = appearances_kpa.cols();
   if (appearances_kpa.rows() != kPatchCells || rel_position_m.cols() != n ||
@@ -53,6 +54,7 @@ VotingModel make_voting_model(const VotingParams& params, Eigen::MatrixXd appear
   m.appearances = NearestNeighbors(std::move(appearances_kpa));
   m.rel_position_m = std::move(rel_position_m);
   m.rel_theta = std::move(rel_theta);
+  m.reachable = std::move(reachable);
   return m;
 }
 
@@ -60,18 +62,30 @@ VotingModel fit_voting(const std::vector<TrainingGrasp>& grasps, const VotingPar
   check_params(params);
   const int turns = params.grid_rotations;
   const int step = 4 / turns;  // quarter turns between stored copies
+  ReachableAngles reachable = ReachableAngles::from_training(grasps, params.prior);
+  // Which copies of a grasp's patches are stored: the unturned one always, a turned one when the
+  // object angle it stands for is reachable.
+  std::vector<std::vector<char>> keep(grasps.size(), std::vector<char>(static_cast<std::size_t>(turns), 1));
   std::size_t n = 0;
-  for (const auto& g : grasps) n += g.observations.size() * static_cast<std::size_t>(turns);
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    for (int t = 1; t < turns; ++t) {
+      keep[i][static_cast<std::size_t>(t)] =
+          reachable.contains(grasps[i].object_pose.theta + t * step * 0.5 * kPi) ? 1 : 0;
+    }
+    for (char k : keep[i]) n += k ? grasps[i].observations.size() : 0;
+  }
   Eigen::MatrixXd app(kPatchCells, static_cast<Eigen::Index>(n));
   Eigen::Matrix2Xd rel(2, static_cast<Eigen::Index>(n));
   std::vector<double> rel_theta;
   rel_theta.reserve(n);
   Eigen::Index j = 0;
-  for (const auto& g : grasps) {
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    const auto& g = grasps[i];
     for (const auto& o : g.observations) {
       // The object's pose seen from the patch: T_patch^-1 * T_obj.
       const Se2 r = patch_frame(o, params.use_patch_orientation).inverse() * g.object_pose;
       for (int t = 0; t < turns; ++t) {
+        if (!keep[i][static_cast<std::size_t>(t)]) continue;
         app.col(j) = rotate_patch(o.appearance_kpa, t * step);
         rel.col(j) = r.translation();
         rel_theta.push_back(r.theta);
@@ -79,7 +93,7 @@ VotingModel fit_voting(const std::vector<TrainingGrasp>& grasps, const VotingPar
       }
     }
   }
-  return make_voting_model(params, std::move(app), std::move(rel), std::move(rel_theta));
+  return make_voting_model(params, std::move(app), std::move(rel), std::move(rel_theta), std::move(reachable));
 }
 
 void cast_votes(const VotingModel& model, const std::vector<Observation>& observations,
@@ -108,6 +122,7 @@ PoseEstimate infer_voting(const VotingModel& model, const std::vector<ObservedGr
   for (const auto& g : grasps) cast_votes(model, g.observations, g.to_common, votes);
   est.vote_count = static_cast<int>(votes.size());
   est.modes = find_modes(votes, model.params.mean_shift);
+  model.reachable.rank(est.modes);
   if (est.modes.empty()) return est;
   est.valid = true;
   est.pose = est.modes.front().pose;

@@ -22,6 +22,11 @@
 // without any new grasp. Half turns are exact for any rectangular pitch, quarter turns only for
 // equal pitch in x and y (approximate for the thesis's calibrated 2.12 x 2.00 cm). Needs
 // use_patch_orientation.
+//
+// Reachable angles (prior.from_training, default on; see reachable_angles.hpp): a turned copy is
+// stored only when the object angle it stands for is reachable (near a training grasp's angle or
+// in a narrow gap between two), and reachable modes are ranked first. Without it, the half-turned copies of a
+// long handle's patches vote for the flipped pose, which no reachable grasp has.
 #include <Eigen/Core>
 #include <vector>
 
@@ -30,6 +35,7 @@
 #include "algorithms/localization/mean_shift.hpp"
 #include "algorithms/localization/nearest_neighbors.hpp"
 #include "algorithms/localization/pose_estimate.hpp"
+#include "algorithms/localization/reachable_angles.hpp"
 
 namespace tactus::localization {
 
@@ -41,6 +47,7 @@ struct VotingParams {
   bool use_patch_orientation = true;
   int grid_rotations = 4;       // 1, 2 or 4 (see above)
   MeanShiftParams mean_shift;
+  AnglePriorParams prior;
 };
 
 struct VotingModel {
@@ -48,6 +55,7 @@ struct VotingModel {
   NearestNeighbors appearances;        // 9 x N appearance set, kPa
   Eigen::Matrix2Xd rel_position_m;     // 2 x N, object origin in the patch frame
   std::vector<double> rel_theta;       // N, object angle in the patch frame
+  ReachableAngles reachable;           // from the training grasps (every angle: no restriction)
 
   [[nodiscard]] int size() const { return appearances.size(); }
 };
@@ -59,7 +67,8 @@ Appearance rotate_patch(const Appearance& patch, int quarter_turns);
 VotingModel fit_voting(const std::vector<TrainingGrasp>& grasps, const VotingParams& params);
 // A model from its stored parts (model files); checks the sizes agree.
 VotingModel make_voting_model(const VotingParams& params, Eigen::MatrixXd appearances_kpa,
-                              Eigen::Matrix2Xd rel_position_m, std::vector<double> rel_theta);
+                              Eigen::Matrix2Xd rel_position_m, std::vector<double> rel_theta,
+                              ReachableAngles reachable = {});
 
 // Adds the votes of `observations` (in a hand plane that `to_common` maps to the common frame)
 // to `votes`, whose bandwidth the caller chose.

@@ -6,6 +6,7 @@
 #include "algorithms/common/error.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/json_fields.hpp"
+#include "engine/io/layout_json.hpp"
 
 namespace tactus::io {
 
@@ -14,11 +15,9 @@ namespace {
 namespace jf = json_fields;
 using Json = jf::Json;
 
-constexpr double kCmPerM = 100.0;
-
-// Cell centres in cm rounded to 1e-9 cm (0.1 nm), so a grid written from metres reads as
-// "-7.5" instead of "-7.500000000000001"; far below any calibration's precision.
-double centre_cm(double m) { return std::round(m * kCmPerM * 1e9) / 1e9; }
+// Cell centres are written in cm rounded to 1e-9 cm (0.1 nm), so a grid written from metres
+// reads as "-7.5" instead of "-7.500000000000001"; far below any calibration's precision.
+constexpr int kCellCentreDecimals = 9;
 
 void check_keys(const Json& obj, const std::vector<std::string>& allowed, const std::string& where) {
   jf::require_object(obj, where);
@@ -60,54 +59,8 @@ void check_info(const std::map<std::string, double>& info, const std::string& wh
   }
 }
 
-Json layout_json(const SensorLayout& layout) {
-  Json pads = Json::array();
-  for (const auto& p : layout.pads) {
-    Json centers = Json::array();
-    for (int i = 0; i < p.cells(); ++i) {
-      centers.push_back({centre_cm(p.cell_centers_m(0, i)), centre_cm(p.cell_centers_m(1, i))});
-    }
-    pads.push_back({{"rows", p.rows}, {"cols", p.cols}, {"cell_centers_cm", centers}});
-  }
-  return {{"pads", pads}};
-}
-
-std::shared_ptr<const SensorLayout> layout_from_json(const Json& j, const std::string& where) {
-  check_keys(j, {"pads"}, where);
-  const Json& pads = jf::member(j, "pads", where);
-  if (!pads.is_array() || pads.empty()) throw InputError(where + ".pads: expected a non-empty list of pads");
-  auto layout = std::make_shared<SensorLayout>();
-  for (std::size_t p = 0; p < pads.size(); ++p) {
-    const std::string at = where + ".pads[" + std::to_string(p) + "]";
-    check_keys(pads[p], {"rows", "cols", "cell_centers_cm"}, at);
-    PadLayout pad;
-    pad.rows = static_cast<int>(jf::integer(jf::member(pads[p], "rows", at), 1, 1024, at + ".rows"));
-    pad.cols = static_cast<int>(jf::integer(jf::member(pads[p], "cols", at), 1, 1024, at + ".cols"));
-    const Eigen::MatrixXd c =
-        jf::matrix(jf::member(pads[p], "cell_centers_cm", at), at + ".cell_centers_cm", pad.cells(), 2);
-    pad.cell_centers_m = c.transpose() / kCmPerM;
-    layout->pads.push_back(std::move(pad));
-  }
-  return layout;
-}
-
 Json pose_json(const scene::InHandPose& p) {
   return {{"x_cm", p.x_cm}, {"y_cm", p.y_cm}, {"angle_deg", p.angle_deg}};
-}
-
-Json frame_pressure_json(const TactileImage& image) {
-  Json pads = Json::array();
-  for (int p = 0; p < image.layout->pad_count(); ++p) {
-    const auto& pl = image.layout->pads[p];
-    Json rows = Json::array();
-    for (int r = 0; r < pl.rows; ++r) {
-      Json row = Json::array();
-      for (int c = 0; c < pl.cols; ++c) row.push_back(image.at(p, r, c));
-      rows.push_back(std::move(row));
-    }
-    pads.push_back(std::move(rows));
-  }
-  return pads;
 }
 
 }  // namespace
@@ -181,7 +134,7 @@ std::string format_grasp_dataset(const GraspDataset& d) {
   header["source"] = d.source;
   header["grasp_count"] = d.grasps.size();
   header["units"] = {{"position", "cm"}, {"angle", "deg"}, {"pressure", "kPa"}, {"time", "s"}};
-  header["layout"] = layout_json(*d.layout);
+  header["layout"] = layout_to_json(*d.layout, kCellCentreDecimals);
   if (!d.notes.empty()) header["notes"] = d.notes;
   if (!d.info.empty()) header["info"] = info_json(d.info);
   std::string out = header.dump() + "\n";
@@ -193,7 +146,7 @@ std::string format_grasp_dataset(const GraspDataset& d) {
     for (const auto& f : g.frames) {
       // The image is written in the dataset's layout (same cell count, checked above).
       const TactileImage img(d.layout, f.pressure.pressure_kpa);
-      frames.push_back({{"t", f.t_s}, {"pressure_kpa", frame_pressure_json(img)}});
+      frames.push_back({{"t", f.t_s}, {"pressure_kpa", image_to_json(*img.layout, img.pressure_kpa.data())}});
     }
     line["frames"] = std::move(frames);
     if (!g.info.empty()) line["info"] = info_json(g.info);
@@ -254,7 +207,7 @@ GraspDataset parse_grasp_dataset(const std::string& text, const std::string& sou
           throw InputError(where + ": units." + k + " is '" + got + "'; this version needs '" + v + "'");
         }
       }
-      d.layout = layout_from_json(jf::member(j, "layout", where), where + ": layout");
+      d.layout = layout_from_json(jf::member(j, "layout", where), where + ": layout", /*strict=*/true);
       if (j.contains("notes")) d.notes = jf::text(j["notes"], where + ": notes");
       if (j.contains("info")) d.info = info_from_json(j["info"], where + ": info");
       have_header = true;

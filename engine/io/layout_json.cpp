@@ -1,5 +1,8 @@
 #include "engine/io/layout_json.hpp"
 
+#include <cmath>
+#include <vector>
+
 #include "algorithms/common/error.hpp"
 #include "engine/io/json_fields.hpp"
 
@@ -8,23 +11,47 @@ namespace tactus::io {
 namespace jf = json_fields;
 using Json = nlohmann::ordered_json;
 
-Json layout_to_json(const SensorLayout& layout) {
+namespace {
+
+void check_keys(const Json& obj, const std::vector<std::string>& allowed, const std::string& where) {
+  jf::require_object(obj, where);
+  for (const auto& [key, value] : obj.items()) {
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == key;
+    if (!ok) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(where + ": unknown field '" + key + "' (allowed: " + list + ")");
+    }
+  }
+}
+
+}  // namespace
+
+Json layout_to_json(const SensorLayout& layout, int cm_decimals) {
+  const double scale = cm_decimals >= 0 ? std::pow(10.0, cm_decimals) : 0.0;
+  const auto cm = [&](double m) { return scale > 0.0 ? std::round(m * 100.0 * scale) / scale : 100.0 * m; };
   Json pads = Json::array();
   for (const auto& p : layout.pads) {
     Json centers = Json::array();
-    for (int i = 0; i < p.cells(); ++i) centers.push_back({100.0 * p.cell_centers_m(0, i), 100.0 * p.cell_centers_m(1, i)});
+    for (int i = 0; i < p.cells(); ++i) centers.push_back({cm(p.cell_centers_m(0, i)), cm(p.cell_centers_m(1, i))});
     pads.push_back({{"rows", p.rows}, {"cols", p.cols}, {"cell_centers_cm", centers}});
   }
   return {{"pads", pads}};
 }
 
-std::shared_ptr<const SensorLayout> layout_from_json(const Json& j, const std::string& where) {
-  jf::require_object(j, where);
+std::shared_ptr<const SensorLayout> layout_from_json(const Json& j, const std::string& where, bool strict) {
+  if (strict) {
+    check_keys(j, {"pads"}, where);
+  } else {
+    jf::require_object(j, where);
+  }
   const Json& pads = jf::member(j, "pads", where);
   if (!pads.is_array() || pads.empty()) throw InputError(where + ".pads: expected a non-empty list of pads");
   auto layout = std::make_shared<SensorLayout>();
   for (std::size_t p = 0; p < pads.size(); ++p) {
     const std::string at = where + ".pads[" + std::to_string(p) + "]";
+    if (strict) check_keys(pads[p], {"rows", "cols", "cell_centers_cm"}, at);
     PadLayout pad;
     pad.rows = static_cast<int>(jf::integer(jf::member(pads[p], "rows", at), 1, 1024, at + ".rows"));
     pad.cols = static_cast<int>(jf::integer(jf::member(pads[p], "cols", at), 1, 1024, at + ".cols"));

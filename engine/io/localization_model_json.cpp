@@ -54,6 +54,34 @@ loc::Se2Bandwidth bandwidth_from(const Json& j, const std::string& where) {
 
 Json pose_list(const Se2& p) { return Json::array({p.x, p.y, p.theta}); }
 
+Json angle_prior_json(const loc::AnglePriorParams& p) {
+  return {{"from_training", p.from_training}, {"margin_rad", p.margin_rad}, {"fill_gap_rad", p.fill_gap_rad}};
+}
+
+// Optional (absent in files written before it existed: every angle is reachable there).
+loc::AnglePriorParams angle_prior_from(const Json& params, const std::string& where) {
+  loc::AnglePriorParams p;
+  if (!params.is_object() || !params.contains("angle_prior")) {
+    p.from_training = false;
+    return p;
+  }
+  const std::string at = where + ".angle_prior";
+  const Json& j = params.at("angle_prior");
+  p.from_training = jf::boolean(jf::member(j, "from_training", at), at + ".from_training");
+  p.margin_rad = non_negative(j, "margin_rad", at);
+  p.fill_gap_rad = non_negative(j, "fill_gap_rad", at);
+  return p;
+}
+
+// The training angles of a model's reachable set (absent or empty: every angle).
+Json reachable_json(const loc::ReachableAngles& r) { return r.angles(); }
+
+loc::ReachableAngles reachable_from(const Json& data, const loc::AnglePriorParams& prior, const std::string& where) {
+  if (!prior.from_training || !data.is_object() || !data.contains("reachable_angles_rad")) return {};
+  const Eigen::VectorXd a = jf::vector(data.at("reachable_angles_rad"), where + ".reachable_angles_rad");
+  return {std::vector<double>(a.data(), a.data() + a.size()), prior.margin_rad, prior.fill_gap_rad};
+}
+
 Se2 pose_from(const Eigen::VectorXd& v) { return {v[0], v[1], v[2]}; }
 
 loc::VotingParams voting_params_from(const Json& j, const std::string& where) {
@@ -64,6 +92,7 @@ loc::VotingParams voting_params_from(const Json& j, const std::string& where) {
   p.use_patch_orientation = jf::boolean(jf::member(j, "use_patch_orientation", where), where + ".use_patch_orientation");
   p.grid_rotations = int_in(j, "grid_rotations", 1, 4, where);
   p.mean_shift = mean_shift_from(jf::member(j, "mean_shift", where), where + ".mean_shift");
+  p.prior = angle_prior_from(j, where);
   return p;
 }
 
@@ -82,6 +111,7 @@ loc::IcpParams icp_params_from(const Json& j, const std::string& where) {
   p.starts = int_in(j, "starts", 1, 100000, where);
   p.merge_position_m = non_negative(j, "merge_position_m", where);
   p.merge_angle_rad = non_negative(j, "merge_angle_rad", where);
+  p.prior = angle_prior_from(j, where);
   return p;
 }
 
@@ -92,6 +122,7 @@ loc::PhorParams phor_params_from(const Json& j, const std::string& where) {
   p.particles = int_in(j, "particles", 1, 10000000, where);
   p.bandwidth = bandwidth_from(j, where);
   p.mean_shift = mean_shift_from(jf::member(j, "mean_shift", where), where + ".mean_shift");
+  p.prior = angle_prior_from(j, where);
   return p;
 }
 
@@ -106,7 +137,8 @@ Json voting_params_json(const loc::VotingParams& p) {
           {"bandwidth_angle_rad", p.bandwidth.angle_rad},
           {"use_patch_orientation", p.use_patch_orientation},
           {"grid_rotations", p.grid_rotations},
-          {"mean_shift", mean_shift_json(p.mean_shift)}};
+          {"mean_shift", mean_shift_json(p.mean_shift)},
+          {"angle_prior", angle_prior_json(p.prior)}};
 }
 
 Json icp_params_json(const loc::IcpParams& p) {
@@ -117,7 +149,8 @@ Json icp_params_json(const loc::IcpParams& p) {
           {"init", loc::icp_init_name(p.init)},
           {"starts", p.starts},
           {"merge_position_m", p.merge_position_m},
-          {"merge_angle_rad", p.merge_angle_rad}};
+          {"merge_angle_rad", p.merge_angle_rad},
+          {"angle_prior", angle_prior_json(p.prior)}};
 }
 
 Json phor_params_json(const loc::PhorParams& p) {
@@ -126,7 +159,8 @@ Json phor_params_json(const loc::PhorParams& p) {
           {"particles", p.particles},
           {"bandwidth_position_m", p.bandwidth.position_m},
           {"bandwidth_angle_rad", p.bandwidth.angle_rad},
-          {"mean_shift", mean_shift_json(p.mean_shift)}};
+          {"mean_shift", mean_shift_json(p.mean_shift)},
+          {"angle_prior", angle_prior_json(p.prior)}};
 }
 
 Json localization_model_to_json(const LocalizationModelFile& f) {
@@ -147,10 +181,12 @@ Json localization_model_to_json(const LocalizationModelFile& f) {
     }
     data["appearance_kpa"] = matrix_of_columns(v->appearances.points());
     data["relative_pose"] = jf::matrix_json(rel);
+    data["reachable_angles_rad"] = reachable_json(v->reachable);
   } else if (const auto* i = std::get_if<loc::IcpModel>(&f.model)) {
     doc["params"] = icp_params_json(i->params);
     data["points_m"] = matrix_of_columns(i->points_m);
     data["appearance_kpa"] = matrix_of_columns(i->appearances_kpa);
+    data["reachable_angles_rad"] = reachable_json(i->reachable);
   } else {
     const auto& p = std::get<loc::PhorModel>(f.model);
     doc["params"] = phor_params_json(p.params);
@@ -163,6 +199,7 @@ Json localization_model_to_json(const LocalizationModelFile& f) {
       nodes.push_back({{"children", n.children}, {"parent", n.parent}, {"to_parent", parts}});
     }
     data["nodes"] = std::move(nodes);
+    data["reachable_angles_rad"] = reachable_json(p.reachable);
   }
   doc["model"] = std::move(data);
   return doc;
@@ -205,14 +242,15 @@ LocalizationModelFile localization_model_from_json(const Json& doc, const std::s
         const Eigen::MatrixXd rel = jf::matrix(jf::member(data, "relative_pose", mw), mw + ".relative_pose", app.rows(), 3);
         Eigen::Matrix2Xd rel_pos = rel.leftCols(2).transpose();
         std::vector<double> rel_theta(rel.col(2).data(), rel.col(2).data() + rel.rows());
-        f.model = loc::make_voting_model(p, app.transpose(), std::move(rel_pos), std::move(rel_theta));
+        f.model = loc::make_voting_model(p, app.transpose(), std::move(rel_pos), std::move(rel_theta),
+                                         reachable_from(data, p.prior, mw));
         break;
       }
       case loc::Method::kIcp: {
         const loc::IcpParams p = icp_params_from(params, pw);
         const Eigen::MatrixXd pts = jf::matrix(jf::member(data, "points_m", mw), mw + ".points_m", -1, 2);
         const Eigen::MatrixXd app = jf::matrix(jf::member(data, "appearance_kpa", mw), mw + ".appearance_kpa", pts.rows(), loc::kPatchCells);
-        f.model = loc::make_icp_model(p, pts.transpose(), app.transpose());
+        f.model = loc::make_icp_model(p, pts.transpose(), app.transpose(), reachable_from(data, p.prior, mw));
         break;
       }
       case loc::Method::kPhor: {
@@ -236,6 +274,7 @@ LocalizationModelFile localization_model_from_json(const Json& doc, const std::s
           for (Eigen::Index r = 0; r < t.rows(); ++r) node.to_parent.push_back({t(r, 0), t(r, 1), t(r, 2)});
           m.nodes.push_back(std::move(node));
         }
+        m.reachable = reachable_from(data, m.params.prior, mw);
         loc::validate_phor_model(m);
         f.model = std::move(m);
         break;

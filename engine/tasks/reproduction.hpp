@@ -1,8 +1,7 @@
 #pragma once
 // Pieces of the full reproduction of the thesis (`tactus-headless reproduce all`, docs/reproduction.md):
-// the localization tables (Tables 4.1 and 4.2) on simulated grasp datasets, the thesis's published
-// numbers to put beside ours, the machine the run took place on, timing, and Markdown helpers for
-// the report. The time-series experiment is in timeseries_experiment.hpp; the scraping skill and
+// the localization tables (Tables 4.1 and 4.2, computed by localization_reproduction.hpp), the
+// machine the run took place on, timing, and Markdown helpers for the report. The time-series experiment is in timeseries_experiment.hpp; the scraping skill and
 // its learning (which need the CLI's figure writers) are put together by headless/cmd_reproduce.cpp.
 #include <cstdint>
 #include <filesystem>
@@ -11,9 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "algorithms/localization/localizer.hpp"
-#include "engine/tasks/grasp_collection.hpp"
-#include "engine/tasks/localization_eval.hpp"
+#include "engine/tasks/localization_reproduction.hpp"
 
 namespace tactus::tasks {
 
@@ -46,44 +43,18 @@ class PartClock {
   double wall0_, cpu0_;
 };
 
-// ------------------------------------------------------------------ the thesis's numbers
-// One object's row of Table 4.1 (leave-one-out) or 4.2 (leave-ten-out): mean absolute position
-// (cm) and angle (degrees) errors of PHOR, the voting scheme and ICP on 40 real grasps.
-struct ThesisLocalizationRow {
-  std::string object;  // our object name (hammer, screwdriver, tape, saw, spatula)
-  double phor_cm, phor_deg, voting_cm, voting_deg, icp_cm, icp_deg;
-  [[nodiscard]] double position_cm(localization::Method m) const;
-  [[nodiscard]] double angle_deg(localization::Method m) const;
-};
-const std::vector<ThesisLocalizationRow>& thesis_table_4_1();
-const std::vector<ThesisLocalizationRow>& thesis_table_4_2();
-// The row for `object`, if the thesis has one.
-std::optional<ThesisLocalizationRow> thesis_row(const std::vector<ThesisLocalizationRow>& table, const std::string& object);
-
 // ------------------------------------------------------------------ Tables 4.1 and 4.2
-struct LocalizationTablesOptions {
-  std::string scene = "grasp";
-  std::vector<std::string> objects = {"hammer", "screwdriver", "tape", "saw", "spatula"};
-  std::vector<localization::Method> methods = {localization::Method::kPhor, localization::Method::kVoting,
-                                               localization::Method::kIcp};
-  GraspCollectionOptions grasps;  // 40 grasps per object at the object file's ranges, 15 N
-  int group_size = 10;            // leave-ten-out
-  int threads = 1;                // objects and (object, method) evaluations run in parallel
-};
-
+// The localization part is `reproduce localization` itself (localization_reproduction.hpp, which
+// also holds the thesis's numbers): same options, same tables and files.
 struct LocalizationTables {
-  std::vector<LocalizationTableRow> rows;         // object-major, methods in option order
-  std::vector<std::filesystem::path> datasets;    // one per object
-  std::vector<double> mean_active_cells;          // per object: cells above 0 kPa per grasp
-  double grasps_s = 0.0, evaluation_s = 0.0;      // wall time of the two steps
+  LocalizationReproduction result;
+  std::vector<std::filesystem::path> files;   // write_localization_reproduction's, in its order
+  std::vector<double> mean_active_cells;      // per object: cells above 0 kPa per grasp (last frame)
 };
 
-// Collects one dataset per object (DIR/grasps_<object>.jsonl, seeds from `seed`) and evaluates
-// every method on it leave-one-out and leave-ten-out (localization_table_row with the default
-// LocalizationSetup). Same seed, same numbers, whatever the thread count.
-LocalizationTables reproduce_localization_tables(const LocalizationTablesOptions& options, std::uint64_t seed,
-                                                 const std::filesystem::path& dir,
-                                                 const std::function<void(const std::string&)>& progress = {});
+// reproduce_localization(options), then write_localization_reproduction into `dir`.
+LocalizationTables reproduce_localization_tables(const LocalizationReproductionOptions& options,
+                                                 const std::filesystem::path& dir);
 
 // ------------------------------------------------------------------ Markdown
 // Columns after the first are right-aligned when `numeric`, left-aligned otherwise.

@@ -53,9 +53,12 @@ TEST(Icp, IdentityStartRecoversASmallMotionExactly) {
 }
 
 TEST(Icp, MultistartFindsALargeRotationThatTheIdentityStartMisses) {
+  // Starts around the whole circle: without the reachable-angle prior (one training grasp at 0
+  // degrees would make 150 degrees unreachable; see the prior's own tests below).
   const TrainingGrasp g = l_shape();
   IcpParams p;
   p.init = IcpInit::kMultiStart;
+  p.prior.from_training = false;
   const IcpModel model = fit_icp({g}, p);
   const Se2 motion{0.03, 0.05, deg_to_rad(150.0)};
   const PoseEstimate e = infer_icp(model, {{moved(g.observations, motion), Se2::identity()}});

@@ -76,6 +76,7 @@ TEST(Voting, CastsKVotesPerPatchAndMapsThemToTheCommonFrame) {
   const auto grasps = random_grasps(synthetic_tool("tapered-handle"), 5, 3);
   VotingParams params;
   params.neighbors = 7;
+  params.prior.from_training = false;  // every grid-rotated copy is stored
   const VotingModel model = fit_voting(grasps, params);
   std::size_t entries = 0;
   for (const auto& g : grasps) entries += g.observations.size();
@@ -133,8 +134,10 @@ TEST(Voting, PatchFrameFormRecoversAQuarterTurnExactlyAndTheHandFormDoesNot) {
   const auto test_grasp = grasp_at(tool, turned, layout);
   ASSERT_GE(train.observations.size(), 8u);
 
+  // Without the reachable-angle prior: one training grasp at 20 degrees makes 110 unreachable.
   VotingParams patch;
   patch.neighbors = 1;
+  patch.prior.from_training = false;
   const PoseEstimate e = infer_voting(fit_voting({train}, patch), alone(test_grasp));
   ASSERT_TRUE(e.valid);
   const PoseError err = pose_error(e.pose, turned, 0.0);

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <variant>
+
+#include "algorithms/common/angles.hpp"
 #include "algorithms/common/error.hpp"
 #include "dataset_fixture.hpp"
 #include "engine/io/atomic_file.hpp"
@@ -62,6 +65,38 @@ std::string load_error(const nlohmann::ordered_json& doc) {
     return e.what();
   }
   return "(no error)";
+}
+
+TEST(ModelFile, KeepsTheReachableAnglesAndReadsOlderFilesWithout) {
+  const io::GraspDataset d = synthetic_dataset("knob-handle", 5, 4);
+  for (loc::Method m : {loc::Method::kVoting, loc::Method::kIcp, loc::Method::kPhor}) {
+    const io::LocalizationModelFile f = fitted(m, d);
+    const auto j = io::localization_model_to_json(f);
+    ASSERT_EQ(j["model"]["reachable_angles_rad"].size(), 5u) << loc::method_name(m);
+    EXPECT_EQ(j["params"]["angle_prior"]["from_training"], true);
+    const auto reachable = [](const io::LocalizationModelFile& file) {
+      return std::visit([](const auto& model) { return model.reachable; }, file.model);
+    };
+    const loc::ReachableAngles r = reachable(io::localization_model_from_json(j, "m.json"));
+    EXPECT_EQ(r.angles(), reachable(f).angles());
+    EXPECT_EQ(r.margin(), reachable(f).margin());
+    EXPECT_EQ(r.fill_gap(), reachable(f).fill_gap());
+    for (const auto& g : d.grasps) EXPECT_TRUE(r.contains(deg_to_rad(g.true_pose->angle_deg)));
+
+    // A file from before the prior (no angle_prior, no reachable angles): every angle reachable.
+    auto old = j;
+    old["params"].erase("angle_prior");
+    old["model"].erase("reachable_angles_rad");
+    EXPECT_FALSE(reachable(io::localization_model_from_json(old, "m.json")).restricts());
+
+    auto bad = j;
+    bad["params"]["angle_prior"]["margin_rad"] = -1.0;
+    EXPECT_NE(load_error(bad).find("m.json: params.angle_prior.margin_rad"), std::string::npos) << load_error(bad);
+    bad = j;
+    bad["model"]["reachable_angles_rad"][1] = "x";
+    EXPECT_NE(load_error(bad).find("m.json: model.reachable_angles_rad[1]: expected a number"), std::string::npos)
+        << load_error(bad);
+  }
 }
 
 TEST(ModelFileErrors, NameTheField) {

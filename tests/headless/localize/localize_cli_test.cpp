@@ -1,12 +1,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace tactus {
 namespace {
@@ -154,7 +156,14 @@ TEST(LocalizeCli, FitThenInferReusesTheModel) {
   ASSERT_EQ(fit.status, 0) << fit.err;
   const Json f = Json::parse(fit.out);
   EXPECT_EQ(f["grasps"], 16);
+  // Every patch in 4 grid turns: the 16 training angles round the circle leave no gap wider than
+  // 53 degrees, so the reachable-angle prior keeps every copy. Without filling gaps (margin 20
+  // degrees only) the copies standing for angles far from every training angle are left out.
   EXPECT_EQ(f["model_entries"].get<int>(), 4 * f["observations"].get<int>());
+  const CliRun tight = s.run("localize fit --data data.jsonl --method voting --angle-gap-deg 0 --out tight.json --json");
+  ASSERT_EQ(tight.status, 0) << tight.err;
+  EXPECT_LT(Json::parse(tight.out)["model_entries"].get<int>(), 4 * f["observations"].get<int>());
+  EXPECT_GT(Json::parse(tight.out)["model_entries"].get<int>(), f["observations"].get<int>());
   EXPECT_EQ(Json::parse(s.read("model.json"))["format"], "tactus.localization-model");
 
   // New grasps of the same tool, with and without true poses.
@@ -249,6 +258,108 @@ TEST(LocalizeCli, HelpListsTheCommands) {
   const CliRun h = s.run("localize --help");
   ASSERT_EQ(h.status, 0);
   EXPECT_NE(h.out.find("--icp-init identity|centroid|multistart"), std::string::npos);
+}
+
+
+// ------------------------------------------------------------------ reproduce localization
+// Small runs (2 tools x 6 grasps, groups of 3) of the Tables 4.1 / 4.2 reproduction.
+const char* kSmallReproduction = "reproduce localization --objects tape,screwdriver --grasps 6 --group-size 3 --methods voting,icp";
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+TEST(ReproduceLocalizationCli, WritesBothTablesBesideTheThesisAndTheRawGrasps) {
+  Scratch s;
+  const CliRun r = s.run(std::string(kSmallReproduction) + " --seed 5 --threads 2 --out out --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  ASSERT_EQ(j["rows"].size(), 4u);  // 2 objects x 2 methods, object-major
+  EXPECT_EQ(j["rows"][0]["object"], "tape");
+  EXPECT_EQ(j["rows"][1]["method"], "icp");
+  for (const char* f : {"out/table_4_1.md", "out/table_4_1.csv", "out/table_4_2.md", "out/table_4_2.csv",
+                        "out/fig_2_3_aligned_clouds.png", "out/grasps_tape.jsonl", "out/grasps_screwdriver.jsonl"}) {
+    EXPECT_TRUE(s.exists(f)) << f;
+  }
+  // CSV: header, one line per object and method, one average per method; the thesis's Table 4.1
+  // voting figures for the screwdriver (1.56 cm, 10.27 deg) beside ours.
+  const auto csv = lines_of(s.read("out/table_4_1.csv"));
+  ASSERT_EQ(csv.size(), 1u + 4u + 2u);
+  EXPECT_EQ(csv[0], "object,method,cv,position_cm,angle_deg,failed,trials,thesis_position_cm,thesis_angle_deg");
+  EXPECT_EQ(csv[3].rfind("screwdriver,voting,loo,", 0), 0u) << csv[3];
+  EXPECT_NE(csv[3].find(",6,1.5600,10.2700"), std::string::npos) << csv[3];
+  EXPECT_EQ(csv[5].rfind("average,voting,loo,", 0), 0u) << csv[5];
+  const auto l10o = lines_of(s.read("out/table_4_2.csv"));
+  ASSERT_EQ(l10o.size(), 7u);
+  EXPECT_NE(l10o[3].find("screwdriver,voting,l10o,"), std::string::npos);
+  EXPECT_NE(l10o[3].find(",2,0.5500,10.2000"), std::string::npos) << l10o[3];  // 6 grasps: 2 groups of 3
+  // The average of ours is the mean of the objects' rows.
+  const double tape = j["rows"][0]["loo_position_cm"], screwdriver = j["rows"][2]["loo_position_cm"];
+  char avg[64];
+  std::snprintf(avg, sizeof avg, "average,voting,loo,%.4f,", 0.5 * (tape + screwdriver));
+  EXPECT_EQ(csv[5].rfind(avg, 0), 0u) << csv[5] << " vs " << avg;
+  const std::string md = s.read("out/table_4_1.md");
+  EXPECT_NE(md.find("| Voting pos. | Voting angle | ICP pos. | ICP angle |"), std::string::npos) << md;
+  EXPECT_NE(md.find("(1.56)"), std::string::npos);
+  EXPECT_NE(md.find("reproduce localization --seed 5 --objects tape,screwdriver --methods voting,icp --grasps 6 --group-size 3"),
+            std::string::npos) << md;
+}
+
+TEST(ReproduceLocalizationCli, TablesAreTheLocalizeCommandsNumbers) {
+  // One implementation: the table cells equal `localize` on the dataset the run wrote (same seed).
+  Scratch s;
+  const CliRun r = s.run(std::string(kSmallReproduction) + " --seed 5 --out out --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  for (const char* cv : {"loo", "l10o"}) {
+    const CliRun l = s.run(std::string("localize --data out/grasps_screwdriver.jsonl --method voting --cv ") + cv +
+                           " --group-size 3 --seed 5 --json");
+    ASSERT_EQ(l.status, 0) << l.err;
+    const Json e = Json::parse(l.out);
+    const std::string key = std::string(cv) + "_position_cm", akey = std::string(cv) + "_angle_deg";
+    // Equal but for the file's cell centres, which are rounded to 1e-9 cm.
+    EXPECT_NEAR(e["mean_position_error_cm"].get<double>(), j["rows"][2][key].get<double>(), 1e-7) << cv;
+    EXPECT_NEAR(e["mean_angle_error_deg"].get<double>(), j["rows"][2][akey].get<double>(), 1e-7) << cv;
+  }
+}
+
+TEST(ReproduceLocalizationCli, SameSeedSameFilesOnOneAndTwoThreads) {
+  Scratch s;
+  ASSERT_EQ(s.run(std::string(kSmallReproduction) + " --seed 2 --threads 1 --out a").status, 0);
+  ASSERT_EQ(s.run(std::string(kSmallReproduction) + " --seed 2 --threads 2 --out b").status, 0);
+  for (const char* f : {"table_4_1.md", "table_4_1.csv", "table_4_2.csv", "grasps_tape.jsonl", "fig_2_3_aligned_clouds.png"}) {
+    EXPECT_EQ(s.read(std::string("a/") + f), s.read(std::string("b/") + f)) << f;
+  }
+  ASSERT_EQ(s.run(std::string(kSmallReproduction) + " --seed 3 --threads 1 --out c").status, 0);
+  EXPECT_NE(s.read("a/grasps_tape.jsonl"), s.read("c/grasps_tape.jsonl"));
+}
+
+TEST(ReproduceLocalizationCli, BadArgumentsExitWith2BeforeAnySimulation) {
+  Scratch s;
+  struct Case {
+    std::string args, expected;
+  };
+  const std::vector<Case> cases = {
+      {"reproduce localization", "missing required option --out"},
+      {"reproduce localization --out o --methods voting,hough", "--methods: 'hough' is not a method"},
+      {"reproduce localization --out o --methods voting,voting", "--methods: 'voting' is listed twice"},
+      {"reproduce localization --out o --objects hammer,,saw", "--objects: empty name"},
+      {"reproduce localization --out o --objects hammer,hammer", "object 'hammer' is listed twice"},
+      {"reproduce localization --out o --objects teapot", "teapot"},
+      {"reproduce localization --out o --grasps 2", "--grasps: '2' is out of range"},
+      {"reproduce localization --out o --grasps 10 --group-size 10", "--group-size: 10 must be below --grasps (10)"},
+      {"reproduce localization --out o --angle-prior maybe", "--angle-prior: 'maybe' is not allowed"},
+      {"reproduce localization --out o --threads 0", "--threads: '0' is out of range"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = s.run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_FALSE(s.exists("o/table_4_1.md")) << c.args;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,480 @@
+#include "engine/tasks/localization_reproduction.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "algorithms/common/angles.hpp"
+#include "algorithms/common/error.hpp"
+#include "algorithms/common/rng.hpp"
+#include "algorithms/localization/pose_error.hpp"
+#include "engine/io/atomic_file.hpp"
+#include "engine/io/plot_png.hpp"
+#include "engine/scene/object_model.hpp"
+#include "engine/scene/scene_spec.hpp"
+#include "engine/tasks/grasp_collection.hpp"
+
+namespace tactus::tasks {
+
+namespace loc = localization;
+
+namespace {
+
+constexpr double kCmPerM = 100.0;
+
+// Thesis Tables 4.1 and 4.2: {PHOR pos, PHOR angle, voting pos, voting angle, ICP pos, ICP angle}.
+struct ThesisRow {
+  const char* object;
+  double loo[6];
+  double l10o[6];
+};
+constexpr ThesisRow kThesis[] = {
+    {"hammer", {4.09, 22.54, 1.37, 11.83, 2.19, 21.89}, {1.55, 9.24, 0.66, 9.15, 1.80, 9.89}},
+    {"screwdriver", {4.55, 23.13, 1.56, 10.27, 3.21, 30.76}, {1.54, 9.63, 0.55, 10.20, 2.44, 14.25}},
+    {"tape", {3.52, 16.79, 2.12, 12.91, 2.25, 26.27}, {1.49, 6.97, 0.60, 8.71, 1.49, 10.08}},
+    {"saw", {3.94, 22.44, 2.19, 6.65, 2.99, 26.81}, {1.91, 16.78, 1.55, 2.94, 1.51, 12.89}},
+    {"spatula", {4.74, 29.96, 2.96, 22.67, 3.11, 28.51}, {2.09, 17.61, 1.80, 21.69, 2.35, 16.64}},
+};
+// The thesis's printed averages (over its five tools).
+constexpr double kThesisAverageLoo[6] = {4.17, 22.97, 2.04, 12.87, 2.75, 26.85};
+constexpr double kThesisAverageL10o[6] = {1.72, 12.05, 0.90, 10.54, 1.92, 12.75};
+
+int thesis_column(loc::Method m) {
+  switch (m) {
+    case loc::Method::kPhor: return 0;
+    case loc::Method::kVoting: return 2;
+    case loc::Method::kIcp: return 4;
+  }
+  return 0;
+}
+
+std::string display_name(const std::string& object) {
+  if (object == "tape") return "Roll of tape";
+  if (object.empty()) return object;
+  std::string s = object;
+  s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+  return s;
+}
+
+std::string method_title(loc::Method m) {
+  switch (m) {
+    case loc::Method::kPhor: return "PHOR";
+    case loc::Method::kVoting: return "Voting";
+    case loc::Method::kIcp: return "ICP";
+  }
+  return "?";
+}
+
+std::string fixed(double v, int decimals = 2) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// Runs tasks[0..n) on `threads` workers; every task writes only its own results. The first
+// exception (by task index) is rethrown after all workers stopped.
+void run_parallel(std::vector<std::function<void()>>& tasks, int threads) {
+  std::vector<std::exception_ptr> errors(tasks.size());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < tasks.size(); i = next++) {
+      try {
+        tasks[i]();
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const int n = std::max(1, std::min<int>(threads, static_cast<int>(tasks.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
+const LocalizationEvaluation& evaluation(const LocalizationReproductionObject& o, std::size_t method, CrossValidation cv) {
+  return cv == CrossValidation::kLeaveOneOut ? o.loo[method] : o.l10o[method];
+}
+
+struct Cell {
+  double position_cm = 0.0, angle_deg = 0.0;
+};
+
+// The thesis's average over the objects of this run that it has (its printed average when all five).
+std::optional<Cell> thesis_average(const LocalizationReproduction& r, loc::Method m, CrossValidation cv) {
+  int n = 0;
+  Cell sum;
+  for (const auto& o : r.objects) {
+    const auto t = thesis_localization_figure(o.object, m, cv);
+    if (!t) return std::nullopt;  // an object the thesis did not use: no comparable average
+    sum.position_cm += t->position_cm;
+    sum.angle_deg += t->angle_deg;
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  // Objects are distinct (reproduce_localization checks), so five known ones are the thesis's five.
+  if (n == 5) {
+    const double* a = cv == CrossValidation::kLeaveOneOut ? kThesisAverageLoo : kThesisAverageL10o;
+    return Cell{a[thesis_column(m)], a[thesis_column(m) + 1]};
+  }
+  return Cell{sum.position_cm / n, sum.angle_deg / n};
+}
+
+Cell our_average(const LocalizationReproduction& r, std::size_t method, CrossValidation cv) {
+  Cell c;
+  for (const auto& o : r.objects) {
+    c.position_cm += evaluation(o, method, cv).mean_position_error_cm;
+    c.angle_deg += evaluation(o, method, cv).mean_angle_error_deg;
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, r.objects.size()));
+  return {c.position_cm / n, c.angle_deg / n};
+}
+
+std::string with_thesis(double ours, std::optional<double> thesis) {
+  return fixed(ours) + (thesis ? " (" + fixed(*thesis) + ")" : " (-)");
+}
+
+// ------------------------------------------------------------------ Fig. 2.3 analogue
+
+struct CloudPanel {
+  std::string object;
+  std::vector<double> model_x, model_y, icp_x, icp_y, true_x, true_y;
+  double position_error_cm = 0.0, angle_error_deg = 0.0;
+  int held_out = 0;
+};
+
+CloudPanel aligned_clouds(const LocalizationReproductionObject& o, const LocalizationSetup& base) {
+  CloudPanel p;
+  p.object = o.object;
+  const auto& d = o.data;
+  const int n = static_cast<int>(d.grasps.size());
+  LocalizationSetup setup = base;
+  setup.method = loc::Method::kIcp;
+  // The held-out grasp: the first with the most observations (a clear picture, as in the thesis).
+  int best = 0;
+  std::size_t most = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto obs = grasp_observations(d.grasps[static_cast<std::size_t>(i)], setup);
+    if (obs.size() > most) {
+      most = obs.size();
+      best = i;
+    }
+  }
+  p.held_out = d.grasps[static_cast<std::size_t>(best)].index;
+  std::vector<int> others;
+  for (int i = 0; i < n; ++i) {
+    if (i != best) others.push_back(i);
+  }
+  const auto train = training_grasps(d, others, setup);
+  const loc::IcpModel model = loc::fit_icp(train, setup.params.icp);
+  for (Eigen::Index j = 0; j < model.points_m.cols(); ++j) {
+    p.model_x.push_back(kCmPerM * model.points_m(0, j));
+    p.model_y.push_back(kCmPerM * model.points_m(1, j));
+  }
+  const auto held = training_grasps(d, {best}, setup).front();
+  const loc::PoseEstimate est = loc::infer_icp(model, {{held.observations, Se2::identity()}});
+  const Se2 truth_to_object = held.object_pose.inverse();
+  const Se2 icp_to_object = est.valid ? est.pose.inverse() : truth_to_object;
+  for (const auto& ob : held.observations) {
+    const Eigen::Vector2d a = icp_to_object.apply(ob.position_m), t = truth_to_object.apply(ob.position_m);
+    p.icp_x.push_back(kCmPerM * a.x());
+    p.icp_y.push_back(kCmPerM * a.y());
+    p.true_x.push_back(kCmPerM * t.x());
+    p.true_y.push_back(kCmPerM * t.y());
+  }
+  if (est.valid) {
+    const loc::PoseError e = loc::pose_error(est.pose, held.object_pose, deg_to_rad(d.symmetry_deg));
+    p.position_error_cm = kCmPerM * e.position_m;
+    p.angle_error_deg = rad_to_deg(e.angle_rad);
+  }
+  return p;
+}
+
+}  // namespace
+
+std::uint64_t reproduction_object_seed(std::uint64_t seed, int position) {
+  return Rng(seed).split(static_cast<std::uint64_t>(position)).next_u64() >> 1;  // < 2^63 (CLI range)
+}
+
+std::optional<ThesisLocalizationFigure> thesis_localization_figure(const std::string& object, loc::Method method,
+                                                                   CrossValidation cv) {
+  for (const auto& row : kThesis) {
+    if (object != row.object) continue;
+    const double* v = cv == CrossValidation::kLeaveOneOut ? row.loo : row.l10o;
+    return ThesisLocalizationFigure{v[thesis_column(method)], v[thesis_column(method) + 1]};
+  }
+  return std::nullopt;
+}
+
+LocalizationReproduction reproduce_localization(const LocalizationReproductionOptions& options) {
+  if (options.objects.empty()) throw InputError("reproduce localization: no objects");
+  if (options.methods.empty()) throw InputError("reproduce localization: no methods");
+  if (options.grasps_per_object < 2) {
+    throw InputError("reproduce localization: at least 2 grasps per object are needed, got " +
+                     std::to_string(options.grasps_per_object));
+  }
+  if (options.group_size < 1 || options.group_size >= options.grasps_per_object) {
+    throw InputError("reproduce localization: the group size must be 1 .. grasps - 1 (" +
+                     std::to_string(options.grasps_per_object - 1) + "), got " + std::to_string(options.group_size));
+  }
+  for (std::size_t i = 0; i < options.objects.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (options.objects[i] == options.objects[j]) {
+        throw InputError("reproduce localization: object '" + options.objects[i] + "' is listed twice");
+      }
+    }
+  }
+  LocalizationReproduction r;
+  r.options = options;
+  r.options.progress = nullptr;
+  std::mutex progress_mutex;
+  const auto say = [&](const std::string& line) {
+    if (!options.progress) return;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    options.progress(line);
+  };
+  const int threads = options.threads > 0 ? options.threads
+                                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  // Loading first, in the caller's thread, so a bad name fails before any simulation.
+  const scene::SceneSpec base = scene::load_scene(options.scene);
+  std::vector<scene::ObjectModel> models;
+  for (const auto& name : options.objects) models.push_back(scene::load_object(name));
+
+  const std::size_t n_obj = models.size(), n_m = options.methods.size();
+  r.objects.resize(n_obj);
+  std::vector<std::function<void()>> collect;
+  for (std::size_t i = 0; i < n_obj; ++i) {
+    collect.emplace_back([&, i] {
+      GraspCollectionOptions c;
+      c.count = options.grasps_per_object;
+      c.grip_force_n = options.grip_force_n;
+      auto& o = r.objects[i];
+      o.object = models[i].name;
+      o.data = collect_grasps(base, models[i], c, reproduction_object_seed(options.seed, static_cast<int>(i)));
+      o.loo.resize(n_m);
+      o.l10o.resize(n_m);
+      say("reproduce localization: " + std::to_string(c.count) + " grasps of " + o.object + " collected");
+    });
+  }
+  run_parallel(collect, threads);
+
+  // Evaluations: the slowest first (PHOR loo), so the workers finish together.
+  struct Job {
+    std::size_t object, method;
+    CrossValidation cv;
+    int cost;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t i = 0; i < n_obj; ++i) {
+    for (std::size_t m = 0; m < n_m; ++m) {
+      const int weight = options.methods[m] == loc::Method::kPhor ? 100 : options.methods[m] == loc::Method::kIcp ? 10 : 1;
+      jobs.push_back({i, m, CrossValidation::kLeaveOneOut, weight * options.grasps_per_object});
+      jobs.push_back({i, m, CrossValidation::kLeaveGroupOut, weight * (options.grasps_per_object / options.group_size + 1)});
+    }
+  }
+  std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.cost > b.cost; });
+  std::vector<std::function<void()>> evaluate;
+  for (const Job& j : jobs) {
+    evaluate.emplace_back([&, j] {
+      LocalizationSetup setup = options.setup;
+      setup.method = options.methods[j.method];
+      setup.seed = options.seed;
+      auto& o = r.objects[j.object];
+      auto& slot = j.cv == CrossValidation::kLeaveOneOut ? o.loo[j.method] : o.l10o[j.method];
+      slot = evaluate_localization(o.data, setup, j.cv, options.group_size);
+      say("reproduce localization: " + o.object + " " + loc::method_name(setup.method) + " " +
+          cross_validation_name(j.cv) + ": " + fixed(slot.mean_position_error_cm) + " cm, " +
+          fixed(slot.mean_angle_error_deg) + " deg");
+    });
+  }
+  run_parallel(evaluate, threads);
+
+  for (const auto& o : r.objects) {
+    for (std::size_t m = 0; m < n_m; ++m) {
+      LocalizationTableRow row;
+      row.object = o.object;
+      row.method = options.methods[m];
+      row.loo_position_cm = o.loo[m].mean_position_error_cm;
+      row.loo_angle_deg = o.loo[m].mean_angle_error_deg;
+      row.l10o_position_cm = o.l10o[m].mean_position_error_cm;
+      row.l10o_angle_deg = o.l10o[m].mean_angle_error_deg;
+      r.rows.push_back(row);
+    }
+  }
+  return r;
+}
+
+std::string localization_table_markdown(const LocalizationReproduction& r, CrossValidation cv) {
+  const bool loo = cv == CrossValidation::kLeaveOneOut;
+  const auto& o = r.options;
+  std::ostringstream s;
+  s << "Table " << (loo ? "4.1" : "4.2") << " (simulated): mean absolute errors of pose estimation with "
+    << (loo ? "leave-one-out" : "leave-" + std::to_string(o.group_size) + "-out") << " cross-validation of "
+    << o.grasps_per_object << " grasps per object. Position: cm, angle: degree. Each cell: ours (thesis).\n\n";
+  s << "| Object |";
+  for (auto m : o.methods) s << " " << method_title(m) << " pos. | " << method_title(m) << " angle |";
+  s << "\n|---|";
+  for (std::size_t m = 0; m < o.methods.size(); ++m) s << "---|---|";
+  s << "\n";
+  for (const auto& obj : r.objects) {
+    s << "| " << display_name(obj.object) << " |";
+    for (std::size_t m = 0; m < o.methods.size(); ++m) {
+      const auto& ev = evaluation(obj, m, cv);
+      const auto t = thesis_localization_figure(obj.object, o.methods[m], cv);
+      s << " " << with_thesis(ev.mean_position_error_cm, t ? std::optional(t->position_cm) : std::nullopt) << " | "
+        << with_thesis(ev.mean_angle_error_deg, t ? std::optional(t->angle_deg) : std::nullopt) << " |";
+    }
+    s << "\n";
+  }
+  s << "| **Average** |";
+  for (std::size_t m = 0; m < o.methods.size(); ++m) {
+    const Cell ours = our_average(r, m, cv);
+    const auto t = thesis_average(r, o.methods[m], cv);
+    s << " **" << with_thesis(ours.position_cm, t ? std::optional(t->position_cm) : std::nullopt) << "** | **"
+      << with_thesis(ours.angle_deg, t ? std::optional(t->angle_deg) : std::nullopt) << "** |";
+  }
+  s << "\n\n";
+  s << "Ours: simulated grasps (`" << localization_reproduction_command(o) << "`), grip force "
+    << fixed(o.grip_force_n, 1) << " N for every grasp, scene `" << o.scene << "`, threshold "
+    << fixed(o.setup.features.threshold_kpa, 1) << " kPa";
+  if (o.setup.params.voting.prior.from_training) {
+    s << ", reachable-angle prior on (margin " << fixed(rad_to_deg(o.setup.params.voting.prior.margin_rad), 0)
+      << " degrees)";
+  }
+  s << ". Thesis: 40 real grasps per tool (section 4.2.2).";
+  if (!loo) {
+    s << " Each group's grasps are mapped into the first one's hand plane by their known relative poses, as "
+         "if one pose were observed " << o.group_size << " times.";
+  }
+  s << "\n";
+  // Failures: trials without a single observation, scored at the hand origin.
+  std::vector<std::string> failed;
+  for (const auto& obj : r.objects) {
+    const auto& ev = evaluation(obj, 0, cv);
+    if (ev.failed > 0) {
+      failed.push_back(display_name(obj.object) + " " + std::to_string(ev.failed) + " of " +
+                       std::to_string(ev.trials.size()));
+    }
+  }
+  if (!failed.empty()) {
+    s << "\n" << (loo ? "Grasps" : "Groups") << " without a single observation (scored at the hand origin, angle 0): ";
+    for (std::size_t i = 0; i < failed.size(); ++i) s << (i ? ", " : "") << failed[i];
+    s << ".\n";
+  }
+  return s.str();
+}
+
+std::string localization_table_csv(const LocalizationReproduction& r, CrossValidation cv) {
+  const auto& o = r.options;
+  std::ostringstream s;
+  const auto num = [](double v) { return fixed(v, 4); };
+  s << "object,method,cv,position_cm,angle_deg,failed,trials,thesis_position_cm,thesis_angle_deg\n";
+  for (const auto& obj : r.objects) {
+    for (std::size_t m = 0; m < o.methods.size(); ++m) {
+      const auto& ev = evaluation(obj, m, cv);
+      const auto t = thesis_localization_figure(obj.object, o.methods[m], cv);
+      s << obj.object << "," << loc::method_name(o.methods[m]) << "," << cross_validation_name(cv) << ","
+        << num(ev.mean_position_error_cm) << "," << num(ev.mean_angle_error_deg) << "," << ev.failed << ","
+        << ev.trials.size() << "," << (t ? num(t->position_cm) : "") << "," << (t ? num(t->angle_deg) : "") << "\n";
+    }
+  }
+  for (std::size_t m = 0; m < o.methods.size(); ++m) {
+    const Cell ours = our_average(r, m, cv);
+    const auto t = thesis_average(r, o.methods[m], cv);
+    int failed = 0;
+    std::size_t trials = 0;
+    for (const auto& obj : r.objects) {
+      failed += evaluation(obj, m, cv).failed;
+      trials += evaluation(obj, m, cv).trials.size();
+    }
+    s << "average," << loc::method_name(o.methods[m]) << "," << cross_validation_name(cv) << "," << num(ours.position_cm)
+      << "," << num(ours.angle_deg) << "," << failed << "," << trials << "," << (t ? num(t->position_cm) : "") << ","
+      << (t ? num(t->angle_deg) : "") << "\n";
+  }
+  return s.str();
+}
+
+void write_aligned_cloud_figure(const LocalizationReproduction& r, const std::filesystem::path& path) {
+  std::vector<const LocalizationReproductionObject*> shown;
+  if (!r.objects.empty()) shown.push_back(&r.objects.front());
+  for (const auto& o : r.objects) {
+    if (o.object == "saw" && &o != shown.front()) shown.push_back(&o);
+  }
+  if (shown.size() < 2 && r.objects.size() > 1) shown.push_back(&r.objects[1]);
+  io::Figure fig(560 * static_cast<int>(std::max<std::size_t>(1, shown.size())), 520, 1,
+                 static_cast<int>(std::max<std::size_t>(1, shown.size())));
+  for (std::size_t k = 0; k < shown.size(); ++k) {
+    const CloudPanel p = aligned_clouds(*shown[k], r.options.setup);
+    io::Axes axes;
+    axes.title = display_name(p.object) + ": grasp " + std::to_string(p.held_out) + " aligned by ICP (error " +
+                 fixed(p.position_error_cm, 1) + " cm, " + fixed(p.angle_error_deg, 1) + " deg)";
+    axes.x_label = "object x [cm]";
+    axes.y_label = "object y [cm]";
+    std::vector<io::Series> series;
+    io::Series model{.x = p.model_x, .y = p.model_y, .label = "model cloud (other grasps)", .colour = 0,
+                     .markers = true, .line = false, .thickness = 1};
+    io::Series truth{.x = p.true_x, .y = p.true_y, .label = "new grasp at its true pose", .colour = 2,
+                     .markers = true, .line = false, .thickness = 3};
+    io::Series icp{.x = p.icp_x, .y = p.icp_y, .label = "new grasp aligned by ICP", .colour = 1, .markers = true,
+                   .line = false, .thickness = 2};
+    series.push_back(std::move(model));
+    series.push_back(std::move(truth));
+    series.push_back(std::move(icp));
+    fig.line_plot(static_cast<int>(k), axes, series);
+  }
+  fig.save(path);
+}
+
+std::string localization_reproduction_command(const LocalizationReproductionOptions& o) {
+  const LocalizationReproductionOptions d;
+  std::string c = "tactus-headless reproduce localization --seed " + std::to_string(o.seed);
+  const auto join = [](const auto& items, const auto& name) {
+    std::string s;
+    for (const auto& i : items) s += (s.empty() ? "" : ",") + name(i);
+    return s;
+  };
+  if (o.objects != d.objects) c += " --objects " + join(o.objects, [](const std::string& n) { return n; });
+  if (o.methods != d.methods) c += " --methods " + join(o.methods, [](loc::Method m) { return loc::method_name(m); });
+  if (o.grasps_per_object != d.grasps_per_object) c += " --grasps " + std::to_string(o.grasps_per_object);
+  if (o.group_size != d.group_size) c += " --group-size " + std::to_string(o.group_size);
+  if (o.grip_force_n != d.grip_force_n) c += " --force " + fixed(o.grip_force_n, 1);
+  if (!o.setup.params.voting.prior.from_training) c += " --angle-prior any";
+  return c;
+}
+
+std::vector<std::filesystem::path> write_localization_reproduction(const LocalizationReproduction& r,
+                                                                   const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create the output directory (" + ec.message() + ")");
+  std::vector<std::filesystem::path> written;
+  const auto put = [&](const std::filesystem::path& p, const std::string& text) {
+    io::write_file_atomic(p, text);
+    written.push_back(p);
+  };
+  put(dir / "table_4_1.md", localization_table_markdown(r, CrossValidation::kLeaveOneOut));
+  put(dir / "table_4_1.csv", localization_table_csv(r, CrossValidation::kLeaveOneOut));
+  put(dir / "table_4_2.md", localization_table_markdown(r, CrossValidation::kLeaveGroupOut));
+  put(dir / "table_4_2.csv", localization_table_csv(r, CrossValidation::kLeaveGroupOut));
+  const auto fig = dir / "fig_2_3_aligned_clouds.png";
+  write_aligned_cloud_figure(r, fig);
+  written.push_back(fig);
+  for (const auto& o : r.objects) {
+    const auto p = dir / ("grasps_" + o.object + ".jsonl");
+    io::write_grasp_dataset(p, o.data);
+    written.push_back(p);
+  }
+  return written;
+}
+
+}  // namespace tactus::tasks
