@@ -1,6 +1,10 @@
+#include <cmath>
 #include <filesystem>
+#include <memory>
 
+#include "algorithms/common/angles.hpp"
 #include "algorithms/common/error.hpp"
+#include "engine/io/localization_model_json.hpp"
 #include "engine/io/recording.hpp"
 #include "engine/io/skill_json.hpp"
 #include "headless/commands.hpp"
@@ -23,7 +27,8 @@ Command skill_build_command() {
        {"--components", "K", "principal components fed back, 1 .. 8 (default 2)"},
        {"--phases", "S", "action phases, 1 .. 6 (default 3)"},
        {"--kernels", "M", "kernels per DMP, 5 .. 200 (default 50)"},
-       {"--align", "true-pose|none", "how frames are aligned (default true-pose: the simulator's in-hand pose)"},
+       {"--align", "true-pose|voting|none", "how frames are aligned (default true-pose: the simulator's in-hand pose; voting: the estimate of --localization-model on each first image)"},
+       {"--localization-model", "MODEL", "voting model of the tool (tactus-headless localize fit --method voting), stored in the skill"},
        {"--no-figures", "", "do not write the figures"},
        {"--seed", "N", "seed of the clustering (default 0)"},
        {"--json", "", "print one JSON object"}}};
@@ -34,7 +39,23 @@ Command skill_build_command() {
             o.components = static_cast<int>(args.integer_or("--components", 2, 1, 8));
             o.phases = static_cast<int>(args.integer_or("--phases", 3, 1, 6));
             o.kernels = static_cast<int>(args.integer_or("--kernels", 50, 5, 200));
-            o.alignment = tasks::alignment_from_name(args.choice_or("--align", {"true-pose", "none"}, "true-pose"));
+            o.alignment = tasks::alignment_from_name(args.choice_or("--align", {"true-pose", "voting", "none"}, "true-pose"));
+            const std::string model_path = args.text_or("--localization-model", "");
+            if (o.alignment == tasks::Alignment::kVoting) {
+              if (model_path.empty()) {
+                throw InputError("tactus-headless skill build: --align voting needs --localization-model MODEL "
+                                 "(tactus-headless localize fit --data GRASPS --method voting --out MODEL)");
+              }
+              auto model = io::read_localization_model(model_path);
+              if (localization::model_method(model.model) != localization::Method::kVoting) {
+                throw InputError("tactus-headless skill build: --localization-model " + model_path + ": a " +
+                                 localization::method_name(localization::model_method(model.model)) +
+                                 " model; --align voting needs a voting model");
+              }
+              o.localizer = std::make_shared<const io::LocalizationModelFile>(std::move(model));
+            } else if (!model_path.empty()) {
+              throw InputError("tactus-headless skill build: --localization-model is used by --align voting only");
+            }
             o.seed = args.seed();
             std::vector<io::Recording> demos;
             std::vector<std::string> names;
@@ -58,6 +79,20 @@ Command skill_build_command() {
             for (const auto& b : skill.phase_summary.demo_boundaries_s) per_demo.push_back(b);
             j["phase_boundaries_s"] = per_demo;
             j["feedback_weights"] = skill.feedback_size();
+            j["alignment"] = tasks::alignment_name(skill.alignment);
+            if (skill.alignment == tasks::Alignment::kVoting) {
+              // How far each demonstration's first-image estimate is from the recorded truth.
+              Json errors = Json::array();
+              for (std::size_t d = 0; d < demos.size(); ++d) {
+                const auto& truth = demos[d].frames.front().object_in_hand;
+                if (!truth) continue;
+                const Se2 t{0.01 * truth->x_cm, 0.01 * truth->y_cm, deg_to_rad(truth->angle_deg)};
+                const Se2& e = report.first_pose[d];
+                errors.push_back({{"demo", d}, {"position_error_cm", 100.0 * std::hypot(e.x - t.x, e.y - t.y)},
+                                  {"angle_error_deg", std::abs(rad_to_deg(angle_diff(e.theta, t.theta)))}});
+              }
+              j["alignment_first_image_errors"] = errors;
+            }
             if (!args.has("--no-figures")) {
               const auto base = out.parent_path() / out.stem();
               const auto f31 = base.string() + "_fig3_1.png", f32 = base.string() + "_fig3_2.png";

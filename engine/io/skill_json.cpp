@@ -7,6 +7,7 @@
 #include "engine/io/dmp_json.hpp"
 #include "engine/io/json_fields.hpp"
 #include "engine/io/layout_json.hpp"
+#include "engine/io/localization_model_json.hpp"
 #include "engine/io/pca_json.hpp"
 
 namespace tactus::io {
@@ -26,6 +27,8 @@ Json skill_to_json(const tasks::Skill& s) {
   j["alignment"] = {{"method", tasks::alignment_name(s.alignment)},
                     {"reference_pose",
                      {{"x_m", s.reference_pose.x}, {"y_m", s.reference_pose.y}, {"theta_rad", s.reference_pose.theta}}}};
+  // A voting skill carries its model, so the file alone executes it anywhere.
+  if (s.alignment == tasks::Alignment::kVoting && s.localizer) j["alignment"]["localization_model"] = localization_model_to_json(*s.localizer);
   j["pca"] = pca_to_json(s.pca);
   j["component_scale"] = jf::vector_json(s.component_scale);
   j["motion"] = dmp_to_json(s.motion);
@@ -63,6 +66,10 @@ tasks::Skill skill_from_json(const Json& doc, const std::string& source) {
     s.alignment = tasks::alignment_from_name(jf::text(jf::member(al, "method", at("alignment")), at("alignment.method")));
   } catch (const InputError& e) {
     throw InputError(at("alignment.method") + ": " + e.what());
+  }
+  if (s.alignment == tasks::Alignment::kVoting) {
+    s.localizer = std::make_shared<const LocalizationModelFile>(
+        localization_model_from_json(jf::member(al, "localization_model", at("alignment")), at("alignment.localization_model")));
   }
   const Json& ref = jf::member(al, "reference_pose", at("alignment"));
   s.reference_pose = {jf::finite_number(jf::member(ref, "x_m", at("alignment.reference_pose")), at("alignment.reference_pose.x_m")),

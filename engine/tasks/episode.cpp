@@ -59,7 +59,10 @@ EpisodeResult EpisodeRunner::run(const Eigen::VectorXd& theta, std::uint64_t see
   // Localize once, on the first image of the episode (the tool stays put in the hand).
   const world::SimBody& tool = *world.held_object();
   const scene::InHandPose start_pose = world.in_hand_pose(tool);
-  const Se2 motion = alignment_motion_for(skill_, {0.01 * start_pose.x_cm, 0.01 * start_pose.y_cm, deg_to_rad(start_pose.angle_deg)});
+  const Se2 true_start{0.01 * start_pose.x_cm, 0.01 * start_pose.y_cm, deg_to_rad(start_pose.angle_deg)};
+  // Only a voting skill reads the first image here; the others leave the sensor's schedule alone.
+  const Se2 motion = alignment_motion_for(
+      skill_, skill_.alignment == Alignment::kVoting ? first_image_pose(skill_, sensor.read_now().pressure, true_start) : true_start);
   const Eigen::Vector3d tool_in_hand_start = (world.gripper().hand_pose().inverse() * tool.frame_pose()).translation();
 
   dmp::CoupledDmp coupled(skill_.motion, skill_.sensory,

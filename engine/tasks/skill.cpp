@@ -6,6 +6,8 @@
 #include "algorithms/common/angles.hpp"
 #include "algorithms/common/error.hpp"
 #include "algorithms/dmp/dmp_fit.hpp"
+#include "algorithms/localization/localizer.hpp"
+#include "algorithms/localization/patch_features.hpp"
 #include "algorithms/tactile/action_phases.hpp"
 #include "algorithms/tactile/alignment.hpp"
 #include "algorithms/tactile/kernel_segmentation.hpp"
@@ -13,12 +15,45 @@
 
 namespace tactus::tasks {
 
-std::string alignment_name(Alignment a) { return a == Alignment::kTruePose ? "true-pose" : "none"; }
+std::string alignment_name(Alignment a) {
+  switch (a) {
+    case Alignment::kTruePose: return "true-pose";
+    case Alignment::kNone: return "none";
+    case Alignment::kVoting: return "voting";
+  }
+  return "none";
+}
 
 Alignment alignment_from_name(const std::string& name) {
   if (name == "true-pose") return Alignment::kTruePose;
   if (name == "none") return Alignment::kNone;
-  throw InputError("unknown alignment '" + name + "' (choose true-pose or none)");
+  if (name == "voting") return Alignment::kVoting;
+  throw InputError("unknown alignment '" + name + "' (choose true-pose, voting or none)");
+}
+
+Se2 first_image_pose(Alignment alignment, const io::LocalizationModelFile* localizer, const TactileImage& first,
+                     const Se2& truth, std::optional<double> reference_angle_rad) {
+  switch (alignment) {
+    case Alignment::kNone: return Se2::identity();
+    case Alignment::kTruePose: return truth;
+    case Alignment::kVoting: break;
+  }
+  if (localizer == nullptr) throw InputError("voting alignment needs a localization model (tactus-headless localize fit)");
+  const localization::ObservedGrasp observed{localization::extract_observations(first, localizer->features), Se2::identity()};
+  // Voting draws nothing; the seed only matters to PHOR models.
+  const localization::PoseEstimate e = localization::infer_pose(localizer->model, {observed}, 0);
+  if (!e.valid) {
+    throw InputError("voting alignment: the first image has no pressed patch to localize the " + localizer->object + " from");
+  }
+  if (!reference_angle_rad) return e.pose;
+  for (const auto& m : e.modes) {
+    if (std::abs(angle_diff(m.pose.theta, *reference_angle_rad)) <= 0.5 * kPi) return m.pose;
+  }
+  return e.pose;
+}
+
+Se2 first_image_pose(const Skill& skill, const TactileImage& first, const Se2& truth) {
+  return first_image_pose(skill.alignment, skill.localizer.get(), first, truth, skill.reference_pose.theta);
 }
 
 Se2 alignment_motion_for(const Skill& skill, const Se2& estimated) {
@@ -59,13 +94,24 @@ namespace {
 
 Se2 pose_of(const scene::InHandPose& p) { return {0.01 * p.x_cm, 0.01 * p.y_cm, deg_to_rad(p.angle_deg)}; }
 
-Se2 first_frame_pose(const io::Recording& rec, const std::string& name, Alignment alignment) {
-  if (alignment == Alignment::kNone) return Se2::identity();
-  if (!rec.frames.front().object_in_hand) {
-    throw InputError(name + ": alignment true-pose needs the object's in-hand pose, which this recording does not have "
-                            "(use --align none)");
+// `reference_angle_rad` picks among the voting modes (see first_image_pose); the first
+// demonstration, which sets the reference, takes the best mode.
+Se2 first_frame_pose(const io::Recording& rec, const std::string& name, const SkillBuildOptions& o,
+                     std::optional<double> reference_angle_rad) {
+  if (o.alignment == Alignment::kNone) return Se2::identity();
+  if (o.alignment == Alignment::kTruePose) {
+    if (!rec.frames.front().object_in_hand) {
+      throw InputError(name + ": alignment true-pose needs the object's in-hand pose, which this recording does not have "
+                              "(use --align voting or none)");
+    }
+    return pose_of(*rec.frames.front().object_in_hand);
   }
-  return pose_of(*rec.frames.front().object_in_hand);
+  const TactileImage first(rec.header.layout, rec.frames.front().sensors.pressure.pressure_kpa);
+  try {
+    return first_image_pose(o.alignment, o.localizer.get(), first, Se2::identity(), reference_angle_rad);
+  } catch (const InputError& e) {
+    throw InputError(name + ": " + e.what());
+  }
 }
 
 }  // namespace
@@ -95,7 +141,14 @@ Skill build_skill(const std::vector<io::Recording>& demos, const std::vector<std
   const ImageWarper warper(skill.layout);
 
   // 1. Align every demonstration's frames with the first demonstration's in-hand pose.
-  skill.reference_pose = first_frame_pose(demos.front(), names.front(), o.alignment);
+  if (o.alignment == Alignment::kVoting) {
+    if (!o.localizer) throw InputError("skill build: --align voting needs a localization model (--localization-model MODEL)");
+    if (!o.localizer->object.empty() && o.localizer->object != demos.front().header.object) {
+      throw InputError("skill build: the localization model is of the " + o.localizer->object + ", the demonstrations hold the " +
+                       demos.front().header.object);
+    }
+  }
+  skill.reference_pose = first_frame_pose(demos.front(), names.front(), o, std::nullopt);
   std::vector<TactileSeries> series;
   std::vector<dmp::Demonstration> motion_demos;
   for (std::size_t d = 0; d < demos.size(); ++d) {
@@ -114,9 +167,9 @@ Skill build_skill(const std::vector<io::Recording>& demos, const std::vector<std
       // The teacher's hand sets the impedance target; replaying it reproduces the contact forces.
       xyz.row(k) = f.target.translation().transpose();
     }
-    const Se2 motion = o.alignment == Alignment::kNone
-                           ? Se2::identity()
-                           : alignment_motion(first_frame_pose(rec, names[d], o.alignment), skill.reference_pose);
+    const Se2 first = d == 0 ? skill.reference_pose : first_frame_pose(rec, names[d], o, skill.reference_pose.theta);
+    if (report) report->first_pose.push_back(first);
+    const Se2 motion = o.alignment == Alignment::kNone ? Se2::identity() : alignment_motion(first, skill.reference_pose);
     series.emplace_back(skill.layout, t, warper.warp_frames(frames, motion));
     motion_demos.push_back({names[d], t, xyz});
   }
@@ -218,6 +271,7 @@ Skill build_skill(const std::vector<io::Recording>& demos, const std::vector<std
   out.demonstrations = skill.demonstrations;
   out.layout = skill.layout;
   out.alignment = skill.alignment;
+  if (skill.alignment == Alignment::kVoting) out.localizer = o.localizer;
   out.reference_pose = skill.reference_pose;
   out.pca = skill.pca;
   out.component_scale = skill.component_scale;

@@ -4,6 +4,8 @@
 // x, y, z and the sensory DMPs for the desired component trajectories, and the structure of the
 // tactile feedback (one weight per component, phase and motion dimension: 2 x 3 x 3 = 18).
 #include <Eigen/Geometry>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "algorithms/dmp/phase_map.hpp"
 #include "algorithms/tactile/pca.hpp"
 #include "algorithms/tactile/tactile_image.hpp"
+#include "engine/io/localization_model_json.hpp"
 #include "engine/io/recording.hpp"
 
 namespace tactus::tasks {
@@ -21,6 +24,7 @@ namespace tactus::tasks {
 enum class Alignment {
   kTruePose,  // the simulator's ground truth (the "object_in_hand" of recordings)
   kNone,      // images used as recorded
+  kVoting,    // the voting estimate of a localization model on the first image (as a robot would)
 };
 std::string alignment_name(Alignment a);
 Alignment alignment_from_name(const std::string& name);  // InputError listing the choices
@@ -41,6 +45,7 @@ struct Skill {
   std::shared_ptr<const SensorLayout> layout;
   Alignment alignment = Alignment::kTruePose;
   Se2 reference_pose;                  // object frame in the hand plane that images are aligned to
+  std::shared_ptr<const io::LocalizationModelFile> localizer;  // kVoting: the model, stored in the skill
   PcaModel pca;                        // on aligned images; `components` columns are used
   Eigen::VectorXd component_scale;     // standard deviation of each component's scores over the demonstrations
   dmp::Dmp motion;                     // hand position x, y, z (the impedance target, world frame)
@@ -60,6 +65,7 @@ struct SkillBuildOptions {
   int phases = 3;
   int kernels = 50;
   Alignment alignment = Alignment::kTruePose;
+  std::shared_ptr<const io::LocalizationModelFile> localizer;  // needed by kVoting (tactus-headless localize fit)
   double smoothing_frames = 2.5;  // Gaussian smoothing of the component trajectories before the sensory fit
   double phase_smoothing_frames = 4.0;  // Gaussian smoothing of the images before the phase search
   std::uint64_t seed = 0;  // spectral clustering's k-means
@@ -72,6 +78,7 @@ struct SkillBuildReport {
   std::vector<Eigen::VectorXd> times_s;              // per demonstration
   std::vector<Eigen::MatrixXd> scores;               // per demonstration: normalized scores, components x frames
   std::vector<std::vector<int>> frame_phase;         // per demonstration: contiguous phase of each frame
+  std::vector<Se2> first_pose;                       // per demonstration: the in-hand pose it was aligned from
 };
 
 Skill build_skill(const std::vector<io::Recording>& demonstrations, const std::vector<std::string>& names,
@@ -80,6 +87,16 @@ Skill build_skill(const std::vector<io::Recording>& demonstrations, const std::v
 // The motion that carries the object from `estimated` to the skill's reference pose (identity
 // without alignment); warping an image by it aligns the image with the demonstrations.
 Se2 alignment_motion_for(const Skill& skill, const Se2& estimated);
+
+// The in-hand pose an execution of the skill aligns with, from its first image: `truth` for
+// kTruePose, the localizer's estimate for kVoting (of its modes, the best one within 90 degrees of
+// `reference_angle_rad`, since a long handle also fits turned by half a turn; without a reference
+// the best mode), identity for kNone. Throws InputError when the voting model finds nothing to
+// localize from.
+Se2 first_image_pose(Alignment alignment, const io::LocalizationModelFile* localizer, const TactileImage& first,
+                     const Se2& truth, std::optional<double> reference_angle_rad);
+// The same for an execution of `skill` (its alignment, localizer and reference angle).
+Se2 first_image_pose(const Skill& skill, const TactileImage& first, const Se2& truth);
 
 // The skill's sensed vector of an aligned image: its normalized scores on the components.
 // Allocates nothing.

@@ -1,11 +1,14 @@
 // The scraping task end to end: demonstrations -> skill -> closed-loop episodes -> learning.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "algorithms/common/error.hpp"
 #include "engine/io/recording.hpp"
 #include "engine/io/skill_json.hpp"
+#include "engine/tasks/grasp_collection.hpp"
+#include "engine/tasks/localization_eval.hpp"
 #include "engine/tasks/demonstration.hpp"
 #include "engine/tasks/episode.hpp"
 #include "engine/tasks/learning.hpp"
@@ -133,6 +136,60 @@ TEST_F(Scraping, SkillFileRoundTrips) {
   const tasks::Skill back = io::load_skill(path);
   EXPECT_EQ(io::skill_to_json(back).dump(), io::skill_to_json(learned).dump());
   EXPECT_EQ(back.feedback_theta, learned.feedback_theta);
+}
+
+// Voting alignment: a voting model of the spatula (fitted on simulated grasps, as
+// `localize fit` does) localizes every demonstration's first image; the skill stores the model and
+// its episodes localize their own first image with it.
+TEST_F(Scraping, VotingAlignmentLocalizesEachFirstImageAndTravelsWithTheSkill) {
+  const auto object = scene::load_object("spatula");
+  tasks::GraspCollectionOptions gc;
+  gc.count = 40;  // the thesis's dataset size
+  const io::GraspDataset data = tasks::collect_grasps(scene::load_scene("grasp"), object, gc, 11);
+  const tasks::LocalizationSetup setup;
+  std::vector<int> all(data.grasps.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  auto file = std::make_shared<io::LocalizationModelFile>();
+  file->object = "spatula";
+  file->features = setup.features;
+  file->model = localization::fit_model(localization::Method::kVoting, tasks::training_grasps(data, all, setup), setup.params, 0);
+
+  std::vector<io::Recording> demos;
+  std::vector<std::string> names;
+  for (int i = 0; i < 4; ++i) {
+    const auto path = dir_ / ("demo_" + std::to_string(i) + ".jsonl");
+    demos.push_back(io::read_recording(path));
+    names.push_back(path.string());
+  }
+  tasks::SkillBuildOptions o;
+  o.alignment = tasks::Alignment::kVoting;
+  EXPECT_THROW((void)tasks::build_skill(demos, names, o), InputError);  // no model given
+  o.localizer = file;
+  tasks::SkillBuildReport report;
+  const tasks::Skill voting = tasks::build_skill(demos, names, o, &report);
+  ASSERT_EQ(report.first_pose.size(), 4u);
+  for (std::size_t d = 0; d < demos.size(); ++d) {
+    const auto& truth = *demos[d].frames.front().object_in_hand;
+    const Se2& e = report.first_pose[d];
+    // Inexact (8 x 8 cells of 2 cm), but the right mode: the spatula's half-turn rival is 180 degrees off.
+    EXPECT_LT(100.0 * std::hypot(e.x - 0.01 * truth.x_cm, e.y - 0.01 * truth.y_cm), 3.0) << d;
+    EXPECT_LT(std::abs(rad_to_deg(angle_diff(e.theta, deg_to_rad(truth.angle_deg)))), 30.0) << d;
+    // Demonstrations grasped alike localize alike, which is what the alignment needs.
+    const Se2& e0 = report.first_pose[0];
+    EXPECT_LT(100.0 * std::hypot(e.x - e0.x, e.y - e0.y), 1.0) << d;
+    EXPECT_LT(std::abs(rad_to_deg(angle_diff(e.theta, e0.theta))), 3.0) << d;
+  }
+  EXPECT_EQ(voting.phase_count(), 3);
+
+  // The file carries the model: loading gives the same skill, and an execution localizes with it.
+  const auto path = dir_ / "skill_voting.json";
+  io::save_skill(path, voting);
+  const tasks::Skill back = io::load_skill(path);
+  ASSERT_NE(back.localizer, nullptr);
+  EXPECT_EQ(io::skill_to_json(back).dump(), io::skill_to_json(voting).dump());
+  const auto r = tasks::EpisodeRunner(back, scene::load_scene("scrape")).run(Eigen::VectorXd::Zero(18), 7);
+  ASSERT_EQ(r.status, tasks::EpisodeStatus::kOk) << r.message;
+  EXPECT_GT(r.reward, -3.0);  // the same bound as the true-pose skill's reproduction
 }
 
 TEST_F(Scraping, EpisodeRejectsBadInput) {

@@ -39,6 +39,15 @@ int run(const std::string& args, std::string* out = nullptr) {
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
 
+int run_err(const std::string& args, std::string* err) {
+  fs::create_directories(scratch());
+  const fs::path e = scratch() / ".err";
+  const std::string cmd = "'" + std::string(TACTUS_HEADLESS_BIN) + "' " + args + " > /dev/null 2> '" + e.string() + "'";
+  const int raw = std::system(cmd.c_str());
+  *err = read_all(e);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
 // One pipeline run, shared by the checks below (ctest runs each test in its own process, so the
 // checks are one test).
 TEST(ScrapingCli, TeachBuildLearnWritesConsistentFiles) {
@@ -47,6 +56,14 @@ TEST(ScrapingCli, TeachBuildLearnWritesConsistentFiles) {
   int recordings = 0;
   for (const auto& e : fs::directory_iterator(demos)) recordings += e.path().extension() == ".jsonl";
   EXPECT_EQ(recordings, 3);
+
+  // Voting alignment needs a voting model; a stray model option is an error too.
+  std::string err;
+  EXPECT_EQ(run_err("skill build --demos '" + demos.string() + "' --out '" + skill.string() + "' --align voting", &err), 2);
+  EXPECT_NE(err.find("--localization-model"), std::string::npos) << err;
+  EXPECT_EQ(run_err("skill build --demos '" + demos.string() + "' --out '" + skill.string() + "' --localization-model m.json", &err), 2);
+  EXPECT_NE(err.find("--align voting only"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(skill));
 
   ASSERT_EQ(run("skill build --demos '" + demos.string() + "' --out '" + skill.string() + "'"), 0);
   const Json s = Json::parse(read_all(skill));
