@@ -104,6 +104,7 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
     StudioOptions so;
     so.scene = o.scene;
     so.seed = o.seed;
+    so.recording.dir = o.record_dir;
     studio = std::make_unique<Studio>(so);
   } catch (const InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
@@ -389,6 +390,15 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
     const Eigen::Vector3d hand = sim.world().gripper().hand_pose().translation();
     s["final_hand_m"] = {hand.x(), hand.y(), hand.z()};
     s["screenshots"] = saved_screenshots;
+    {
+      RecordingController& rec = studio->recording();
+      Json demos = Json::array();
+      for (const auto& d : rec.demos()) demos.push_back({{"file", d.path.string()}, {"frames", d.frames}, {"max_kpa", d.max_kpa}});
+      s["recording"] = {{"dir", rec.settings().dir.string()},
+                        {"demonstrations", demos},
+                        {"take", rec.take_path().string()},  // "" unless a take was left unsaved
+                        {"take_frames", rec.take_frames()}};
+    }
     try {
       io::write_file_atomic(o.summary, s.dump(2) + "\n");
     } catch (const std::exception& e) {

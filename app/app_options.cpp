@@ -55,6 +55,7 @@ std::string app_usage() {
          "  --screenshot-dir DIR  where F12 screenshots go (default: the current directory)\n"
          "  --input-script FILE   play scripted mouse and key input (format: docs/studio.md)\n"
          "  --summary FILE        write a JSON summary on exit (frame rate, launch time, tactile maxima)\n"
+         "  --record-dir DIR      where recordings, demonstrations and skills go (default tactus-recordings)\n"
          "  --status FILE         write a JSON status after the first frames (window, gripper pixel)\n"
          "  --max-fps F           frame limiter, 0 (off) .. 1000 (default 60)\n"
          "  --vsync               wait for the display's vertical sync\n"
@@ -67,7 +68,7 @@ AppOptions parse_app_options(const std::vector<std::string>& args) {
   const std::vector<std::string> valued = {"--scene",      "--seed",           "--width",   "--height",
                                            "--frames",     "--seconds",        "--screenshot", "--screenshot-dir",
                                            "--input-script", "--summary",      "--status",  "--max-fps",
-                                           "--msaa"};
+                                           "--msaa",       "--record-dir"};
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -87,7 +88,7 @@ AppOptions parse_app_options(const std::vector<std::string>& args) {
     if (!known) {
       throw InputError("tactus: unknown option '" + a +
                        "' (allowed: --scene, --seed, --width, --height, --paused, --frames, --seconds, --screenshot, "
-                       "--screenshot-dir, --input-script, --summary, --status, --max-fps, --vsync, --msaa, --help)");
+                       "--screenshot-dir, --input-script, --record-dir, --summary, --status, --max-fps, --vsync, --msaa, --help)");
     }
     if (i + 1 >= args.size()) throw InputError("tactus: " + a + " needs a value");
     const std::string& v = args[++i];
@@ -103,6 +104,7 @@ AppOptions parse_app_options(const std::vector<std::string>& args) {
     if (a == "--input-script") o.input_script = v;
     if (a == "--summary") o.summary = v;
     if (a == "--status") o.status = v;
+    if (a == "--record-dir") o.record_dir = v;
     if (a == "--max-fps") o.max_fps = number(a, v, 0.0, 1000.0);
     if (a == "--msaa") o.msaa = static_cast<int>(integer(a, v, 0, 16));
   }

@@ -17,6 +17,7 @@ struct AppOptions {
   std::string screenshot_dir = ".";  // where F12 / Ctrl+P screenshots go
   std::string input_script;
   std::string summary;         // JSON summary written on exit
+  std::string record_dir = "tactus-recordings";  // takes, demonstrations and skills of the recording panel
   std::string status;          // JSON status written after the first frames (window, gripper pixel)
   double max_fps = 60.0;       // frame limiter (0: none)
   bool vsync = false;

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "app/frame_timer.hpp"
 #include "app/shortcuts.hpp"
@@ -77,8 +78,28 @@ void StudioUi::draw(Studio& studio, const FrameTimer& timer, const UiLayout& lay
   if (studio.view().show_help) draw_help(studio, layout);
 }
 
+// A replayed demonstration's hand path in the 3D view: the measured hand positions projected by
+// the camera (grey), the commanded target at the shown frame (orange) and the hand there (blue).
+static void draw_replay_path(Studio& studio, const render::Viewport& vp) {
+  RecordingController& rec = studio.recording();
+  const Replay* r = rec.replay();
+  if (r == nullptr) return;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const render::OrbitCamera& cam = studio.camera();
+  std::optional<Eigen::Vector2d> prev;
+  for (const auto& f : r->recording.frames) {
+    const auto px = cam.project(vp, f.hand.translation());
+    if (px && prev) dl->AddLine(ImVec2(float(prev->x()), float(prev->y())), ImVec2(float(px->x()), float(px->y())), IM_COL32(60, 60, 70, 220), 2.0f);
+    prev = px;
+  }
+  const auto& shown = r->recording.frames[static_cast<std::size_t>(std::max(0, r->frame_index()))];
+  if (const auto t = cam.project(vp, shown.target.translation())) dl->AddCircleFilled(ImVec2(float(t->x()), float(t->y())), 5.0f, IM_COL32(255, 150, 40, 255));
+  if (const auto h = cam.project(vp, shown.hand.translation())) dl->AddCircleFilled(ImVec2(float(h->x()), float(h->y())), 6.0f, IM_COL32(60, 140, 255, 255));
+}
+
 void StudioUi::draw_overlay(Studio& studio, const FrameTimer& timer, const UiLayout& layout) {
   const render::Viewport& vp = layout.viewport;
+  draw_replay_path(studio, vp);
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(vp.x) + 8, 8), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.55f);
   ImGui::Begin("##status", nullptr,
@@ -96,6 +117,13 @@ void StudioUi::draw_overlay(Studio& studio, const FrameTimer& timer, const UiLay
     ImGui::TextUnformatted("press and drag to move the gripper (Shift: depth, Ctrl: turn)");
   } else {
     ImGui::TextDisabled("F1: help");
+  }
+  if (studio.recording().state() == TakeState::kRecording) {
+    ImGui::TextColored(ImVec4(1.0f, 0.3f, 0.3f, 1.0f), "REC %.1f s  (F5 stops)", studio.recording().timeline().duration_s());
+  }
+  if (studio.skill_run().running()) {
+    ImGui::TextColored(ImVec4(0.5f, 0.85f, 1.0f, 1.0f), "running skill: %s %.0f %%", studio.skill_run().label().c_str(),
+                       100.0 * studio.skill_run().progress());
   }
   if (!studio.message().empty()) ImGui::TextUnformatted(studio.message().c_str());
   ImGui::End();

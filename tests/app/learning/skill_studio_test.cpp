@@ -142,6 +142,7 @@ TEST_F(SkillStudio, BackgroundLearningReportsTheRewardsOfLearnFeedback) {
   L.settings.episodes = 2;
   L.settings.runs = 2;
   L.settings.seed = 5;
+  L.settings.initial_sigma = 0.3;  // small exploration: no episode of this tiny learning loses the tool
   ASSERT_TRUE(L.start());
   EXPECT_FALSE(L.start());  // one at a time
   wait_until([&] {
@@ -154,6 +155,7 @@ TEST_F(SkillStudio, BackgroundLearningReportsTheRewardsOfLearnFeedback) {
   o.updates = 1;
   o.episodes = 2;
   o.runs = 2;
+  o.initial_sigma = 0.3;
   const auto direct = tasks::learn_feedback(*skill_, scene::load_scene("scrape-ramp"), o, 5);
   const auto points = L.rewards();
   ASSERT_EQ(points.size(), direct.sets.size());

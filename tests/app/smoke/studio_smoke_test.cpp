@@ -13,8 +13,13 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <csignal>
+#include <chrono>
 #include <set>
 #include <string>
+#include <thread>
+
+#include "engine/io/recording.hpp"
 
 namespace {
 
@@ -115,6 +120,84 @@ TEST_F(StudioSmoke, InputScriptDragsTheGripperIntoTheTable) {
                           " > " + (dir_ / "log.txt").string() + " 2>&1";
   ASSERT_EQ(shell(cmd), 0) << "see " << dir_ / "log.txt";
   expect_pressed_into_table(summary(), dir_ / "screenshot.png");
+}
+
+// The largest cell pressure of each frame, and how many frames press at all.
+struct PressureSummary {
+  long long frames = 0, with_pressure = 0;
+  double max_rise_kpa = 0.0;  // largest cell increase over the first frame
+};
+PressureSummary pressure_summary(const tactus::io::Recording& r) {
+  PressureSummary p;
+  p.frames = static_cast<long long>(r.frames.size());
+  for (const auto& f : r.frames) {
+    const auto& kpa = f.sensors.pressure.pressure_kpa;
+    if (kpa.size() > 0 && kpa.maxCoeff() > 0.0) ++p.with_pressure;
+    if (kpa.size() == r.frames.front().sensors.pressure.pressure_kpa.size()) {
+      p.max_rise_kpa = std::max(p.max_rise_kpa, (kpa - r.frames.front().sensors.pressure.pressure_kpa).maxCoeff());
+    }
+  }
+  return p;
+}
+
+TEST_F(StudioSmoke, RecordingPanelKeysRecordAndSaveADemonstrationOfThePress) {
+  if (!have("Xvfb")) GTEST_SKIP() << "needs Xvfb";
+  const fs::path script = fs::path(TACTUS_TEST_DATA_DIR).parent_path() / "app" / "data" / "record_press.script";
+  const fs::path rec_dir = dir_ / "recordings";
+  const std::string cmd = with_xvfb() + TACTUS_APP_BIN + " --input-script " + script.string() + " --record-dir " +
+                          rec_dir.string() + " --summary " + (dir_ / "summary.json").string() + " > " +
+                          (dir_ / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(shell(cmd), 0) << "see " << dir_ / "log.txt";
+  const auto s = summary();
+  const auto& demos = s.at("recording").at("demonstrations");
+  ASSERT_EQ(demos.size(), 1u) << s.at("recording").dump(2);
+  EXPECT_EQ(s.at("recording").at("take").get<std::string>(), "") << "the take was saved, none left";
+  const fs::path demo = rec_dir / "demo_00.jsonl";
+  EXPECT_EQ(demos[0].at("file").get<std::string>(), demo.string());
+  ASSERT_TRUE(fs::exists(demo));
+  EXPECT_FALSE(fs::exists(rec_dir / "take_00.jsonl"));
+  const tactus::io::Recording r = tactus::io::read_recording(demo);
+  EXPECT_EQ(r.header.source, "person");
+  EXPECT_FALSE(r.truncated);
+  const PressureSummary p = pressure_summary(r);
+  EXPECT_GT(p.frames, 50) << "about 3.5 s at 50 Hz";
+  EXPECT_GT(p.with_pressure, p.frames / 2);
+  EXPECT_GT(p.max_rise_kpa, 2.0) << "the blade pressed on the table while recording";
+  EXPECT_EQ(demos[0].at("frames").get<long long>(), p.frames);
+}
+
+TEST_F(StudioSmoke, ATakeSurvivesSigkillOfTheApp) {
+  if (!have("Xvfb")) GTEST_SKIP() << "needs Xvfb";
+  const fs::path script = fs::path(TACTUS_TEST_DATA_DIR).parent_path() / "app" / "data" / "record_until_killed.script";
+  const fs::path rec_dir = dir_ / "recordings", status = dir_ / "status.json", take = rec_dir / "take_00.jsonl";
+  const std::string cmd = "(" + with_xvfb() + TACTUS_APP_BIN + " --input-script " + script.string() + " --record-dir " +
+                          rec_dir.string() + " --status " + status.string() + " > " + (dir_ / "log.txt").string() +
+                          " 2>&1; echo $? > " + (dir_ / "rc.txt").string() + ") &";
+  ASSERT_EQ(shell(cmd), 0);
+  // Wait (without judging how long it takes) until the take holds 100 frames on disk: 2 s of
+  // recording, through the start of the press.
+  auto lines_on_disk = [&] {
+    std::ifstream in(take);
+    long long n = 0;
+    for (std::string l; std::getline(in, l);) ++n;
+    return n;
+  };
+  for (int i = 0; i < 6000 && (!fs::exists(status) || lines_on_disk() < 101); ++i) {
+    if (fs::exists(dir_ / "rc.txt")) break;  // the app ended by itself: fail below
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_TRUE(fs::exists(status)) << "see " << dir_ / "log.txt";
+  const int pid = nlohmann::json::parse(std::ifstream(status)).at("pid").get<int>();
+  const long long before = lines_on_disk();
+  ASSERT_GE(before, 101) << "see " << dir_ / "log.txt";
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  for (int i = 0; i < 1500 && !fs::exists(dir_ / "rc.txt"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  // Everything that was on disk at the kill is readable as a recording (a cut last line is dropped).
+  const tactus::io::Recording r = tactus::io::read_recording(take);
+  EXPECT_EQ(r.header.source, "person");
+  EXPECT_GE(static_cast<long long>(r.frames.size()), before - 1);
+  const PressureSummary p = pressure_summary(r);
+  EXPECT_GT(p.with_pressure, 0);
 }
 
 }  // namespace
