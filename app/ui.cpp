@@ -64,6 +64,7 @@ void StudioUi::draw(Studio& studio, const FrameTimer& timer, const UiLayout& lay
     ImGui::Begin(name, nullptr, fixed);
     for (auto& p : panels) {
       const ImGuiTreeNodeFlags flags = p->open_by_default() ? ImGuiTreeNodeFlags_DefaultOpen : 0;
+      if (open_all_) ImGui::SetNextItemOpen(true);
       if (ImGui::CollapsingHeader(p->title(), flags)) {
         ImGui::PushID(p->title());
         p->draw(ctx);
@@ -74,6 +75,7 @@ void StudioUi::draw(Studio& studio, const FrameTimer& timer, const UiLayout& lay
   };
   column("##controls", 0.0f, layout.left_width, left_);
   column("##tactile", static_cast<float>(layout.viewport.x + layout.viewport.width), layout.right_width, right_);
+  open_all_ = false;
   draw_overlay(studio, timer, layout);
   if (studio.view().show_help) draw_help(studio, layout);
 }

@@ -29,6 +29,8 @@ class StudioUi {
   ~StudioUi();
   // Call between ImGui::NewFrame() and ImGui::Render().
   void draw(Studio& studio, const FrameTimer& timer, const UiLayout& layout);
+  // Opens every panel's header on the next frame (tests draw the panels that start closed).
+  void open_all_panels() { open_all_ = true; }
 
  private:
   void draw_overlay(Studio& studio, const FrameTimer& timer, const UiLayout& layout);
@@ -36,6 +38,7 @@ class StudioUi {
 
   std::vector<std::unique_ptr<Panel>> left_;
   std::vector<std::unique_ptr<Panel>> right_;
+  bool open_all_ = false;
 };
 
 // ImGui style and settings of the studio (no .ini file: the layout is fixed).

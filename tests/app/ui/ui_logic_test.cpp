@@ -1,6 +1,9 @@
 // The GUI-independent pieces of the studio window: heat map geometry, plot series, input scripts,
 // command line, layout; and the ImGui panels themselves, run for real frames without any backend.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
 #include <imgui.h>
 
 #include <cmath>
@@ -212,6 +215,34 @@ TEST_F(HeadlessImGui, PanelsDrawAndTheirButtonsPostIntents) {
   studio.apply(intent::ToggleHelp{});
   frame(studio, ui, 600, 400, false);
   EXPECT_TRUE(studio.view().show_help);
+}
+
+TEST_F(HeadlessImGui, RecordingLearningAndLocalizationPanelsDrawInEveryRecordingState) {
+  const auto dir = std::filesystem::temp_directory_path() / ("tactus_ui_rec_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  StudioOptions so;
+  so.scene = "scrape";
+  so.clock = [] { return 0.0; };
+  so.recording.dir = dir;
+  Studio studio(so);
+  StudioUi ui;
+  ui.open_all_panels();
+  frame(studio, ui, 1000, 100, false);
+  // A take being recorded (its timeline drawn), stopped, saved; then its replay on the heat maps.
+  studio.apply(intent::ToggleRecording{});
+  for (int i = 0; i < 10; ++i) frame(studio, ui, 150, 300, false);
+  ASSERT_EQ(studio.recording().state(), TakeState::kRecording);
+  EXPECT_GT(studio.recording().take_frames(), 0);
+  studio.apply(intent::StopRecording{});
+  frame(studio, ui, 150, 300, false);
+  studio.apply(intent::SaveTake{});
+  frame(studio, ui, 150, 300, false);
+  ASSERT_EQ(studio.recording().demos().size(), 1u);
+  studio.recording().open_replay(0);
+  for (int i = 0; i < 5; ++i) frame(studio, ui, 1000, 100, false);
+  EXPECT_EQ(studio.shown_frame(), studio.recording().replay_frame());
+  EXPECT_GT(studio.recording().replay()->t_s, 0.0);  // it plays with the UI frames
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
