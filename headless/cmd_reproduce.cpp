@@ -304,6 +304,45 @@ std::string learning_section(const std::vector<LearnedTask>& tasks_done, const t
   wh.push_back("largest (ours)");
   wh.push_back("largest (thesis)");
   s += "Learned weights (policy mean averaged over runs), mean magnitude per phase:\n\n" + tasks::markdown_table(wh, wrows) + "\n";
+  // Magnitudes mislead: a weight without effect drifts with the exploration noise. A weight that
+  // learning settled has the same sign in every run: |mean| > 2 standard errors over runs.
+  const char* axis_name[] = {"x", "y", "z"};
+  std::vector<std::vector<std::string>> srows;
+  for (const auto& t : tasks_done) {
+    const auto& runs = t.result.final_mean;
+    const auto n = static_cast<double>(runs.size());
+    int best = -1;
+    double best_abs = 0.0, best_se = 0.0;
+    int settled = 0;
+    for (int i = 0; i < t.result.final_mean_over_runs.size(); ++i) {
+      const double mean = t.result.final_mean_over_runs[i];
+      double var = 0.0;
+      for (const auto& w : runs) var += (w[i] - mean) * (w[i] - mean);
+      const double se = n > 1 ? std::sqrt(var / (n - 1) / n) : 0.0;
+      if (n < 2 || std::abs(mean) <= 2.0 * se) continue;
+      ++settled;
+      // The height (z, motion dimension 2) is what a higher or sloping table asks to correct.
+      if (i / (ph * k) == 2 && std::abs(mean) > best_abs) {
+        best = i;
+        best_abs = std::abs(mean);
+        best_se = se;
+      }
+    }
+    std::vector<std::string> row = {t.scene, std::to_string(settled) + " of " + std::to_string(t.result.final_mean_over_runs.size())};
+    if (best >= 0) {
+      const int phase = best % ph, comp = (best / ph) % k, motion = best / (ph * k);
+      row.push_back(std::string(motion < 3 ? axis_name[motion] : "?") + " on component " + std::to_string(comp) + ", phase " +
+                    std::to_string(phase) + ": " + fixed(t.result.final_mean_over_runs[best], 2) + " +- " + fixed(best_se, 2));
+    } else {
+      row.push_back("none");
+    }
+    const bool elevated = t.scene.find("elevated") != std::string::npos;
+    const bool ramp = t.scene.find("ramp") != std::string::npos;
+    row.push_back(elevated ? "phase 0 (the first)" : ramp ? "phase 1 (the second)" : "-");
+    srows.push_back(row);
+  }
+  s += "Weights learning settled (|mean| above 2 standard errors over runs) and the largest settled height (z) weight:\n\n" +
+       tasks::markdown_table({"task", "settled weights", "largest settled z weight (ours)", "largest (thesis)"}, srows) + "\n";
   s += "Raw: `learning/learning_<scene>.json`, `learning/rewards_<scene>.csv`, learned skills `learning/skill_<scene>.json`.\n\n";
   return s;
 }
