@@ -127,6 +127,12 @@ void Studio::frame(const FrameInput& input) {
   }
   monitor_.update();
   recording_.update(input.wall_dt_s);
+  // A skill just built in the recording panel is the one the learning panel works on.
+  if (const auto& built = recording_.last_skill(); built && built->skill.get() != skill_handed_over_ &&
+                                                   learning_.state() != LearningState::kRunning) {
+    skill_handed_over_ = built->skill.get();
+    learning_.set_skill(built->skill, built->path.string());
+  }
   skill_run_.update();
   learning_.poll();
   localization_.poll();

@@ -103,6 +103,7 @@ class Studio {
   std::string message_;
   std::string scene_shown_;
   bool quit_ = false;
+  const tasks::Skill* skill_handed_over_ = nullptr;  // the last built skill given to the learning panel
   long long frames_ = 0;
 };
 

@@ -5,6 +5,9 @@
 #
 #   scripts/studio-measure.sh [APP] [RUNS] [SECONDS]
 #   e.g. scripts/studio-measure.sh build/studio/tactus 3 10
+#
+# Each run has its own private Xvfb (scripts/with-xvfb.sh), so parallel runs never share a display.
+# The runs "recording" also stream a take to disk the whole time (the recording panel's F5).
 set -euo pipefail
 app=${1:-build/release/tactus}
 runs=${2:-3}
@@ -14,20 +17,26 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 field() { sed -n "s/.*\"$1\": *\([-0-9.e+]*\).*/\1/p" "$2" | head -n 1; }
 echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+xvfb="$here/scripts/with-xvfb.sh"
+for mode in press recording; do
 for fps in 60 0; do
+  script="$here/tests/app/data/press_into_table_long.script"
+  [ "$mode" = recording ] && script="$here/tests/app/data/record_press_long.script"
   for i in $(seq 1 "$runs"); do
     # The input script drags the spatula onto the table and holds it there, so contact and the
     # tactile model are part of the measured work.
-    xvfb-run -a -s "-screen 0 1280x800x24" "$app" --scene scrape --seconds "$seconds" --max-fps "$fps" \
-      --input-script "$here/tests/app/data/press_into_table_long.script" --summary "$tmp/s.json" > /dev/null 2>&1
-    echo "max-fps $fps run $i: fps_mean $(field fps_mean "$tmp/s.json"), p50 $(field frame_ms_p50 "$tmp/s.json") ms," \
+    "$xvfb" "$app" --scene scrape --seconds "$seconds" --max-fps "$fps" --record-dir "$tmp/rec" \
+      --input-script "$script" --summary "$tmp/s.json" > /dev/null 2>&1
+    rm -rf "$tmp/rec"
+    echo "$mode max-fps $fps run $i: fps_mean $(field fps_mean "$tmp/s.json"), p50 $(field frame_ms_p50 "$tmp/s.json") ms," \
          "p95 $(field frame_ms_p95 "$tmp/s.json") ms, CPU $(field cpu_ms_per_frame "$tmp/s.json") ms/frame," \
          "sim behind after start-up $(field sim_behind_after_startup_s "$tmp/s.json") s," \
          "launch->first frame $(field launch_to_first_frame_s "$tmp/s.json") s (process age $(field process_age_at_first_frame_s "$tmp/s.json") s)"
   done
 done
+done
 # Launch to first frame seen from outside: the whole process with one frame, Xvfb already running.
-xvfb-run -a -s "-screen 0 1280x800x24" bash -c "
+"$xvfb" bash -c "
   for i in \$(seq 1 $runs); do
     start=\$(date +%s.%N)
     '$app' --scene scrape --frames 1 --summary '$tmp/f.json' > /dev/null 2>&1
