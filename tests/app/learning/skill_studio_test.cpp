@@ -11,7 +11,12 @@
 #include <sstream>
 #include <thread>
 
+#include <imgui.h>
+
+#include "app/frame_timer.hpp"
 #include "app/learning_controller.hpp"
+#include "app/studio.hpp"
+#include "app/ui.hpp"
 #include "app/localization_controller.hpp"
 #include "app/recording_controller.hpp"
 #include "app/skill_run_controller.hpp"
@@ -241,6 +246,99 @@ TEST(Localization, AGraspAtAChosenPoseIsLocalizedAndBecomesTheScene) {
   // The grasp's world is the session's now: the viewport shows the held screwdriver.
   EXPECT_EQ(session.scene_source(), "grasp: screwdriver");
   ASSERT_NE(session.world().held_object(), nullptr);
+}
+
+// Every panel drawn by ImGui without a backend in the states the skill side gives them: a skill
+// handed to the learning panel, a finished learning (reward plot with error bars, weights table),
+// a skill run (desired vs sensed plots), a localized grasp (poses over the heat maps).
+TEST_F(SkillStudio, PanelsDrawLearningSkillRunsAndLocalization) {
+  ImGui::CreateContext();
+  setup_imgui_style();
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(1280, 800);
+  io.DeltaTime = 1.0f / 60.0f;
+  unsigned char* pixels = nullptr;
+  int w = 0, h = 0;
+  io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+  {
+    StudioOptions so;
+    so.scene = "scrape-elevated";
+    so.clock = [] { return 0.0; };
+    so.recording.dir = dir_ / "studio";
+    Studio studio(so);
+    StudioUi ui;
+    FrameTimer timer;
+    auto frame = [&] {
+      ui.open_all_panels();
+      ImGui::NewFrame();
+      const UiLayout layout = compute_layout(1280, 800);
+      ui.draw(studio, timer, layout);
+      FrameInput in;
+      in.viewport = layout.viewport;
+      in.wall_dt_s = 0.05;
+      studio.frame(in);
+      ImGui::Render();
+      EXPECT_GT(ImGui::GetDrawData()->TotalVtxCount, 1000);
+    };
+    LearningController& L = studio.learning();
+    L.set_skill(skill_, skill_path_.string());
+    L.settings.scene = "scrape-elevated";
+    L.settings.updates = 1;
+    L.settings.episodes = 2;
+    L.settings.runs = 2;
+    L.settings.initial_sigma = 0.3;
+    ASSERT_TRUE(L.start());
+    while (L.state() == LearningState::kRunning) {
+      frame();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ASSERT_EQ(L.state(), LearningState::kDone) << L.error();
+    frame();
+    studio.skill_run().start(skill_, L.learned_weights(), "learned");
+    for (int i = 0; i < 40; ++i) frame();  // 2 s of the run
+    EXPECT_TRUE(studio.skill_run().running());
+    EXPECT_GT(studio.skill_run().sensed()[0].size(), 50);
+    studio.skill_run().stop();
+    LocalizationController& loc = studio.localization();
+    loc.settings.training_grasps = 5;
+    ASSERT_TRUE(loc.fit());
+    while (loc.fitting()) {
+      frame();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    frame();
+    ASSERT_TRUE(loc.has_model()) << loc.error();
+    ASSERT_TRUE(loc.grasp_random());
+    while (loc.grasping()) {
+      frame();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    frame();
+    ASSERT_TRUE(loc.shown().has_value()) << loc.error();
+    for (int i = 0; i < 3; ++i) frame();
+    EXPECT_EQ(studio.session().scene_source(), "grasp: screwdriver");
+  }
+  ImGui::DestroyContext();
+}
+
+TEST_F(SkillStudio, ASkillBuiltInTheStudioGoesToTheLearningPanel) {
+  StudioOptions so;
+  so.scene = "scrape";
+  so.clock = [] { return 0.0; };
+  so.recording.dir = dir_ / "demos";
+  so.recording.figures = false;
+  Studio studio(so);
+  ASSERT_EQ(studio.recording().add_folder(so.recording.dir), 3);
+  ASSERT_TRUE(studio.recording().build_skill({}));
+  FrameInput in;
+  in.viewport = {300, 0, 600, 800};
+  wait_until([&] {
+    studio.frame(in);
+    return studio.learning().skill() != nullptr || !studio.recording().build_error().empty();
+  });
+  ASSERT_NE(studio.learning().skill(), nullptr) << studio.recording().build_error();
+  EXPECT_EQ(studio.learning().skill_source(), studio.recording().last_skill()->path.string());
+  EXPECT_EQ(studio.learning().skill()->feedback_size(), 18);
 }
 
 }  // namespace
