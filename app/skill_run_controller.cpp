@@ -68,7 +68,10 @@ void SkillRunController::begin(const Pending& p) {
   // Localize once, on the first image (the tool stays put in the hand), as the episode does.
   const world::SimBody& tool = *world.held_object();
   const scene::InHandPose start_pose = world.in_hand_pose(tool);
-  motion_ = tasks::alignment_motion_for(skill, {0.01 * start_pose.x_cm, 0.01 * start_pose.y_cm, deg_to_rad(start_pose.angle_deg)});
+  const Se2 true_start{0.01 * start_pose.x_cm, 0.01 * start_pose.y_cm, deg_to_rad(start_pose.angle_deg)};
+  motion_ = tasks::alignment_motion_for(
+      skill, skill.alignment == tasks::Alignment::kVoting ? tasks::first_image_pose(skill, session_.sensor().read_now().pressure, true_start)
+                                                          : true_start);
   tool_in_hand_start_ = (world.gripper().hand_pose().inverse() * tool.frame_pose()).translation();
   coupled_ = std::make_unique<dmp::CoupledDmp>(skill.motion, skill.sensory,
                                                dmp::FeedbackWeights(skill.motion.kernels(), skill.sensory.dims(), skill.motion.dims()));
