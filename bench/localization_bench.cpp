@@ -4,6 +4,10 @@
 
 #include "algorithms/localization/localizer.hpp"
 #include "algorithms/localization/synthetic.hpp"
+#include "engine/scene/object_model.hpp"
+#include "engine/scene/scene_spec.hpp"
+#include "engine/tasks/grasp_collection.hpp"
+#include "engine/tasks/localization_reproduction.hpp"
 
 namespace {
 
@@ -70,7 +74,39 @@ void BM_VotingFit39(benchmark::State& state) {
   }
 }
 
+// The case of Table 4.1: 40 simulated grasps of the hammer (physics, default sensor noise, as
+// `reproduce localization` collects them; a few seconds before the first iteration), a voting
+// model from 39 with the default reachable-angle prior, inference of the 40th.
+struct HammerCase {
+  LocalizationModel model;
+  std::vector<ObservedGrasp> held_out;
+};
+const HammerCase& hammer() {
+  static const HammerCase c = [] {
+    const io::GraspDataset d = tasks::collect_grasps(scene::load_scene("grasp"), scene::load_object("hammer"),
+                                                     tasks::GraspCollectionOptions{}, tasks::reproduction_object_seed(1, 0));
+    const tasks::LocalizationSetup setup;
+    std::vector<int> train;
+    for (int i = 1; i < static_cast<int>(d.grasps.size()); ++i) train.push_back(i);
+    HammerCase h{fit_model(Method::kVoting, tasks::training_grasps(d, train, setup), setup.params, 1), {}};
+    h.held_out = {{tasks::grasp_observations(d.grasps[0], setup), Se2::identity()}};
+    return h;
+  }();
+  return c;
+}
+
+void BM_VotingInferOneHammerGrasp(benchmark::State& state) {
+  const HammerCase& h = hammer();
+  for (auto _ : state) {
+    PoseEstimate e = infer_pose(h.model, h.held_out, 7);
+    benchmark::DoNotOptimize(e);
+  }
+  state.counters["observations"] = static_cast<double>(h.held_out.front().observations.size());
+  state.counters["model_entries"] = static_cast<double>(std::get<VotingModel>(h.model).size());
+}
+
 BENCHMARK(BM_VotingInferOneGrasp)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VotingInferOneHammerGrasp)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingFeaturesAndInfer)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingFit39)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IcpInferOneGrasp)->Unit(benchmark::kMillisecond);

@@ -110,12 +110,16 @@ std::vector<Se2> icp_starts(const IcpModel& model, const std::vector<Observation
   for (const auto& o : observations) c += o.position_m;
   c /= static_cast<double>(observations.size());
   const int count = p.init == IcpInit::kCentroid ? 1 : p.starts;
-  // T maps the hand plane into the object frame: its angle is minus the object's.
-  std::vector<double> angles{0.0};
-  if (count > 1) angles = model.reachable.spread(count);
+  // Turns of T, which maps the hand plane into the object frame (its angle is minus the
+  // object's): equally spaced round the circle, or spread over the reachable object angles.
+  std::vector<double> turns;
+  if (count > 1 && model.reachable.restricts()) {
+    for (double object_angle : model.reachable.spread(count)) turns.push_back(wrap_angle(-object_angle));
+  } else {
+    for (int k = 0; k < count; ++k) turns.push_back(wrap_angle(2.0 * kPi * k / count));
+  }
   std::vector<Se2> starts;
-  for (double object_angle : angles) {
-    const double phi = count > 1 ? wrap_angle(-object_angle) : 0.0;
+  for (double phi : turns) {
     // Turn by phi about the observed centroid, then move it onto the model centroid.
     const Se2 turn{0.0, 0.0, phi};
     const Eigen::Vector2d t = model.centroid_m - turn.apply(c);

@@ -1,6 +1,12 @@
 #pragma once
 // k-means clustering (Lloyd's iterations from a k-means++ start), seeded: PHOR's appearance
 // codebook (thesis 2.1.1).
+//
+// Not algorithms/tactile/kmeans (the action phases' k-means): that one keeps the best of several
+// restarts, renumbers clusters by first appearance and requires k <= points, while PHOR asks for a
+// codebook of 32 from grasps that may have fewer distinct patches (here k shrinks to the distinct
+// columns) and its Markov tree pairs features in codebook order. Either serving both would change
+// the other's results (PHOR's tables or the phases' labels), so both stay.
 #include <Eigen/Core>
 #include <vector>
 

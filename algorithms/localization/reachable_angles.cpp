@@ -19,6 +19,12 @@ ReachableAngles::ReachableAngles(std::vector<double> angles_rad, double margin_r
     a = wrap_angle(a);
   }
   std::sort(angles_.begin(), angles_.end());
+  for (std::size_t i = 0; i < angles_.size(); ++i) {
+    const double next = i + 1 < angles_.size() ? angles_[i + 1] : angles_.front() + 2.0 * kPi;
+    const double gap = next - angles_[i];
+    const bool closed = gap <= 2.0 * margin_ || (angles_.size() >= 2 && gap <= fill_gap_);
+    if (!closed) restricts_ = true;
+  }
 }
 
 ReachableAngles ReachableAngles::from_training(const std::vector<TrainingGrasp>& grasps,
@@ -31,7 +37,7 @@ ReachableAngles ReachableAngles::from_training(const std::vector<TrainingGrasp>&
 }
 
 bool ReachableAngles::contains(double theta) const {
-  if (angles_.empty()) return true;
+  if (!restricts_) return true;
   for (double a : angles_) {
     if (std::abs(angle_diff(theta, a)) <= margin_) return true;
   }

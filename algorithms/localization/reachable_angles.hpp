@@ -14,7 +14,8 @@
 //   - place ICP starts on reachable angles only,
 //   - rank reachable modes before unreachable ones (voting, ICP, PHOR), so an unreachable mode
 //     is only returned when there is no other.
-// An empty set (no training angles, or the prior switched off) contains every angle.
+// An empty set (no training angles, or the prior switched off) contains every angle, and so does
+// a set whose gaps are all closed; then nothing is restricted (same results as without it).
 #include <vector>
 
 #include "algorithms/common/angles.hpp"
@@ -36,7 +37,9 @@ class ReachableAngles {
   // From the training grasps' object angles (every angle when params.from_training is false).
   static ReachableAngles from_training(const std::vector<TrainingGrasp>& grasps, const AnglePriorParams& params);
 
-  [[nodiscard]] bool restricts() const { return !angles_.empty(); }
+  // False when every angle is reachable: no angles, or every gap between neighbouring angles
+  // closed by the margins or the gap filling.
+  [[nodiscard]] bool restricts() const { return restricts_; }
   [[nodiscard]] bool contains(double theta_rad) const;
   [[nodiscard]] const std::vector<double>& angles() const { return angles_; }  // sorted, wrapped
   [[nodiscard]] double margin() const { return margin_; }
@@ -53,6 +56,7 @@ class ReachableAngles {
   std::vector<double> angles_;
   double margin_ = 0.0;
   double fill_gap_ = 0.0;
+  bool restricts_ = false;
 };
 
 }  // namespace tactus::localization

@@ -77,6 +77,16 @@ TEST(ReachableAngles, FillsGapsUpToTheGivenWidthRoundTheCircle) {
   for (double a : {180.0, -180.0, -170.0, -150.0, 175.0}) EXPECT_TRUE(back.contains(deg(a))) << a;
   EXPECT_FALSE(back.contains(deg(90.0)));   // inside the 170 degree gap from 0 to 170
   EXPECT_FALSE(back.contains(deg(-60.0)));  // inside the 130 degree gap from -130 to 0
+  // Every gap closed (100, 100, 80 and 80 degrees, filled up to 120): nothing is restricted,
+  // and spreading gives the plain equal steps. Filling only up to 99 degrees leaves the two
+  // 100 degree gaps open beyond their 2 x 20 degree margins.
+  const std::vector<double> four{0.0, deg(100.0), deg(200.0), deg(280.0)};
+  const ReachableAngles closed(four, deg(20.0), deg(120.0));
+  EXPECT_FALSE(closed.restricts());
+  EXPECT_NEAR(angle_diff(closed.spread(4)[1], deg(90.0)), 0.0, 1e-12);
+  EXPECT_TRUE(ReachableAngles(four, deg(20.0), deg(99.0)).restricts());
+  EXPECT_FALSE(ReachableAngles(four, deg(50.0), 0.0).restricts());  // margins meet in every gap
+  EXPECT_FALSE(ReachableAngles({deg(30.0)}, deg(180.0)).restricts());
   // A single angle has one gap of a whole turn: never filled.
   EXPECT_FALSE(ReachableAngles({0.0}, deg(10.0), deg(359.0)).contains(deg(180.0)));
   EXPECT_THROW(ReachableAngles({0.0}, 0.0, -1.0), std::invalid_argument);
