@@ -104,6 +104,7 @@ void RecordingController::start() {
   header.info["start_time_s"] = w.time_s();
   // Flushing by wall time is the writer's job as frames come; update() flushes too, so that a
   // paused simulation (no frames) leaves nothing in the buffer.
+  error_.clear();
   writer_ = std::make_unique<io::RecordingWriter>(
       take_path_, header, std::chrono::milliseconds(static_cast<long long>(1000 * settings_.flush_interval_s)));
   timeline_.clear();
@@ -122,7 +123,12 @@ std::optional<std::filesystem::path> RecordingController::save() {
   if (state_ == TakeState::kRecording) stop();
   if (state_ != TakeState::kStopped) return std::nullopt;
   const auto path = settings_.dir / numbered("demo", take_index_, ".jsonl");
-  std::filesystem::rename(take_path_, path);  // same folder: atomic
+  std::error_code ec;
+  std::filesystem::rename(take_path_, path, ec);  // same folder: atomic
+  if (ec) {
+    error_ = "cannot save " + take_path_.string() + " as " + path.string() + ": " + ec.message();
+    return std::nullopt;  // the take stays, stopped, on disk
+  }
   Demonstration d;
   d.path = path;
   d.frames = static_cast<int>(timeline_.t_s.size());
@@ -146,7 +152,20 @@ void RecordingController::discard() {
 
 void RecordingController::on_frame(const sensors::TactileFrame& f) {
   if (state_ != TakeState::kRecording) return;
-  writer_->append(tasks::recorded_frame(session_.world(), f));
+  try {
+    writer_->append(tasks::recorded_frame(session_.world(), f));
+  } catch (const std::exception& e) {
+    // A full disk or a vanished folder must not take the simulation down: the take ends here,
+    // with what reached the file.
+    error_ = std::string("recording stopped: ") + e.what();
+    try {
+      stop();
+    } catch (const std::exception&) {
+      writer_.reset();
+      state_ = TakeState::kStopped;
+    }
+    return;
+  }
   timeline_.t_s.push_back(static_cast<float>(f.t));
   timeline_.max_kpa.push_back(f.pressure.pressure_kpa.size() > 0 ? static_cast<float>(f.pressure.pressure_kpa.maxCoeff()) : 0.0f);
   timeline_.force_n.push_back(static_cast<float>(f.normal_force_n[0] + f.normal_force_n[1]));
@@ -206,7 +225,11 @@ void RecordingController::update(double wall_dt_s) {
     attach();
   }
   if (state_ == TakeState::kRecording && clock_() - last_flush_s_ >= settings_.flush_interval_s) {
-    writer_->flush();
+    try {
+      writer_->flush();
+    } catch (const std::exception& e) {
+      error_ = std::string("recording: ") + e.what();
+    }
     last_flush_s_ = clock_();
     ++flushes_;
   }

@@ -86,6 +86,8 @@ class RecordingController {
   [[nodiscard]] const std::filesystem::path& take_path() const { return take_path_; }
   [[nodiscard]] long long take_frames() const { return static_cast<long long>(timeline_.t_s.size()); }
   [[nodiscard]] long long flushes() const { return flushes_; }
+  // The last problem with the take's file (a failed write ends the take; "" if none).
+  [[nodiscard]] const std::string& error() const { return error_; }
 
   // The session's demonstrations (saved takes, and recordings added from a folder).
   [[nodiscard]] std::vector<Demonstration>& demos() { return demos_; }
@@ -135,6 +137,7 @@ class RecordingController {
   BackgroundJob<SkillBuildOutcome> build_;
   std::optional<SkillBuildOutcome> last_skill_;
   std::string build_error_;
+  std::string error_;
 };
 
 // Builds a skill from recordings exactly as `tactus-headless skill build` does (file names as

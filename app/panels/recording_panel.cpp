@@ -47,6 +47,11 @@ class RecordingPanel final : public Panel {
     if (ImGui::Button("Discard")) s.post(intent::DiscardTake{});
     ImGui::EndDisabled();
     const Timeline& tl = rec.timeline();
+    if (!rec.error().empty()) {
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.3f, 1.0f), "%s", rec.error().c_str());
+      ImGui::PopTextWrapPos();
+    }
     switch (st) {
       case TakeState::kIdle: ImGui::TextDisabled("drag the gripper while recording; frames go to disk as they come"); break;
       case TakeState::kRecording:
