@@ -349,7 +349,7 @@ std::string localization_table_markdown(const LocalizationReproduction& r, Cross
     << fixed(o.setup.features.threshold_kpa, 1) << " kPa";
   if (o.setup.params.voting.prior.from_training) {
     s << ", reachable-angle prior on (margin " << fixed(rad_to_deg(o.setup.params.voting.prior.margin_rad), 0)
-      << " degrees)";
+      << " degrees, gaps up to " << fixed(rad_to_deg(o.setup.params.voting.prior.fill_gap_rad), 0) << " degrees filled)";
   }
   s << ". Thesis: 40 real grasps per tool (section 4.2.2).";
   if (!loo) {

@@ -135,6 +135,21 @@ void check_timeseries_reanalysis() {
   EXPECT_EQ(read_all(scratch_root() / "again" / "similarity.csv"), read_all(scratch_root() / "again2" / "similarity.csv"));
 }
 
+// Section 1 is `reproduce localization` itself: the command results.json names rebuilds the same
+// tables and grasps byte for byte.
+void check_localization_is_reproduce_localization() {
+  const Json results = Json::parse(read_all(full_dir() / "results.json"));
+  std::string same_as = results["localization"]["same_as"];
+  const std::string prefix = "tactus-headless ";
+  ASSERT_EQ(same_as.rfind(prefix, 0), 0u) << same_as;
+  EXPECT_NE(same_as.find("--objects screwdriver,tape --grasps 8 --group-size 4"), std::string::npos) << same_as;
+  const CliRun r = run(same_as.substr(prefix.size()) + " --out loc_alone");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"table_4_1.csv", "table_4_2.csv", "table_4_1.md", "grasps_screwdriver.jsonl"}) {
+    EXPECT_EQ(read_all(scratch_root() / "loc_alone" / f), read_all(full_dir() / "localization" / f)) << f;
+  }
+}
+
 TEST(ReproduceAll, QuickRunWritesTheReportFiguresAndRawResults) {
   fs::remove_all(scratch_root());
   const CliRun result = run("reproduce all --quick --out full --seed 3 --json");
@@ -150,6 +165,10 @@ TEST(ReproduceAll, QuickRunWritesTheReportFiguresAndRawResults) {
   {
     SCOPED_TRACE("reproduce timeseries --actions");
     check_timeseries_reanalysis();
+  }
+  {
+    SCOPED_TRACE("section 1 = reproduce localization");
+    check_localization_is_reproduce_localization();
   }
   fs::remove_all(scratch_root());
 }
