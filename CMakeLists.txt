@@ -30,6 +30,16 @@ endif()
 option(TACTUS_BUILD_APP "Build the desktop app and the renderer" ON)
 option(TACTUS_BUILD_TESTS "Build the tests" ON)
 option(TACTUS_BUILD_BENCH "Build the benchmarks" ON)
+# libFuzzer targets of the file loaders (tests/fuzz, scripts/fuzz.sh): clang only; every library is
+# built with coverage instrumentation. Without it, tests/fuzz still builds replay programs that run
+# each target over its seed corpus as an ordinary test (label `fuzz`).
+option(TACTUS_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(TACTUS_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TACTUS_BUILD_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++), got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # ---------------------------------------------------------------- dependencies (Debian 12 packages)
 find_package(PkgConfig REQUIRED)
@@ -137,9 +147,32 @@ if(TACTUS_BUILD_TESTS)
     target_compile_definitions(${name} PRIVATE
       TACTUS_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
       TACTUS_HEADLESS_BIN="$<TARGET_FILE:tactus-headless>")
-    add_dependencies(${name} tactus-headless)
+    # Tests may run the CLI. Not in TSan builds: only the `threaded` programs are built there and
+    # none of them runs it, so the CLI layer is not compiled a third time in CI.
+    if(NOT TACTUS_SANITIZE STREQUAL "thread")
+      add_dependencies(${name} tactus-headless)
+    endif()
+    # Extra ctest labels from a line "// tactus-test-labels: threaded slow" in any source: `threaded`
+    # programs also run under ThreadSanitizer (scripts/ci-sanitize.sh), `slow` ones are left out of
+    # the AddressSanitizer run (docs/hardening.md).
+    set(labels ${name})
+    foreach(src ${srcs})
+      file(STRINGS ${src} marks REGEX "^// tactus-test-labels:")
+      foreach(m ${marks})
+        string(REGEX REPLACE "^// tactus-test-labels:[ ]*" "" m "${m}")
+        string(REGEX REPLACE "[ ,]+" ";" m "${m}")
+        list(APPEND labels ${m})
+      endforeach()
+    endforeach()
+    list(REMOVE_DUPLICATES labels)
+    set_property(GLOBAL APPEND PROPERTY TACTUS_TESTS_ALL ${name})
+    foreach(l ${labels})
+      if(NOT l STREQUAL name)
+        set_property(GLOBAL APPEND PROPERTY TACTUS_TESTS_LABELLED_${l} ${name})
+      endif()
+    endforeach()
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                         PROPERTIES LABELS ${name})
+                         PROPERTIES LABELS "${labels}")
   endfunction()
   function(tactus_test_suite name dir)
     file(GLOB top CONFIGURE_DEPENDS ${dir}/*.cpp)
@@ -173,6 +206,28 @@ if(TACTUS_BUILD_TESTS)
       endif()
     endforeach()
   endif()
+  # Build targets of the sanitizer stages (scripts/ci-sanitize.sh, docs/hardening.md):
+  # - tactus_tests_threaded: the programs labelled `threaded` (the TSan stage);
+  # - tactus_tests_sanitize: every program except those labelled `long` or `no-asan` (the ASan
+  #   stage; the corpus replays of tests/fuzz join it there).
+  get_property(threaded GLOBAL PROPERTY TACTUS_TESTS_LABELLED_threaded)
+  add_custom_target(tactus_tests_threaded)
+  if(threaded)
+    add_dependencies(tactus_tests_threaded ${threaded})
+  endif()
+  get_property(all_tests GLOBAL PROPERTY TACTUS_TESTS_ALL)
+  get_property(long_tests GLOBAL PROPERTY TACTUS_TESTS_LABELLED_long)
+  get_property(no_asan_tests GLOBAL PROPERTY TACTUS_TESTS_LABELLED_no-asan)
+  if(long_tests OR no_asan_tests)
+    list(REMOVE_ITEM all_tests ${long_tests} ${no_asan_tests})
+  endif()
+  add_custom_target(tactus_tests_sanitize)
+  if(all_tests)
+    add_dependencies(tactus_tests_sanitize ${all_tests})
+  endif()
+endif()
+if(TACTUS_BUILD_TESTS OR TACTUS_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)  # fuzz targets of the loaders (replayed over their corpus as tests)
 endif()
 
 # ---------------------------------------------------------------- benchmarks

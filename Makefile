@@ -1,12 +1,15 @@
 # Two entry points (see README.md):
 #   make run   install what is missing, build, start the desktop app
-#   make test  install what is missing, build, run the whole test suite
+#   make test  install what is missing, build, run the whole test suite, then the sanitizer stages
+#              (scripts/ci-sanitize.sh: ASan+UBSan and TSan builds of the tests; SANITIZE=0 skips them)
 BUILD_DIR ?= build/release
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+SANITIZE ?= 1
+FUZZ_SECONDS ?= 60
 
-.PHONY: run test setup configure build bench clean
+.PHONY: run test test-sanitize fuzz setup configure build bench clean
 
 setup:
 	@./scripts/setup.sh
@@ -23,7 +26,18 @@ run: build
 	@./scripts/run-app.sh $(BUILD_DIR)
 
 test: build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --timeout 600
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE long
+ifneq ($(SANITIZE),0)
+	@$(MAKE) --no-print-directory test-sanitize
+endif
+
+# ASan+UBSan build of every test program (build/asan), TSan build of the threaded ones (build/tsan).
+test-sanitize: setup
+	JOBS=$(JOBS) ./scripts/ci-sanitize.sh all
+
+# libFuzzer run of every loader target, FUZZ_SECONDS each (clang; build/fuzz).
+fuzz:
+	./scripts/fuzz.sh $(FUZZ_SECONDS)
 
 bench: build
 	$(BUILD_DIR)/tactus-headless bench

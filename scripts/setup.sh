@@ -14,6 +14,12 @@ packages=(
   xvfb xauth xdotool
 )
 
+# `scripts/setup.sh fuzz` (scripts/fuzz.sh, `make fuzz`): clang and its libFuzzer runtime as well;
+# `make test` never needs them.
+if [ "${1:-}" = "fuzz" ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -117,12 +117,15 @@ dmp::FeedbackWeights feedback_from_json(const Json& j, const std::string& where)
                      " entries (one per motion dimension), each a list of " + std::to_string(n) +
                      " lists of " + std::to_string(m) + " numbers");
   }
-  Eigen::MatrixXd w_hat(m, n * dims);
+  // Read (and size-check) every block before allocating the whole: the declared sizes alone could
+  // ask for terabytes.
+  std::vector<Eigen::MatrixXd> blocks;
   for (Eigen::Index d = 0; d < dims; ++d) {
-    w_hat.middleCols(d * n, n) =
-        jf::matrix(list[static_cast<std::size_t>(d)], field(where, "w_hat") + "[" + std::to_string(d) + "]", n, m)
-            .transpose();
+    blocks.push_back(
+        jf::matrix(list[static_cast<std::size_t>(d)], field(where, "w_hat") + "[" + std::to_string(d) + "]", n, m));
   }
+  Eigen::MatrixXd w_hat(m, n * dims);
+  for (Eigen::Index d = 0; d < dims; ++d) w_hat.middleCols(d * n, n) = blocks[static_cast<std::size_t>(d)].transpose();
   return located(where, [&] { return dmp::FeedbackWeights(std::move(w_hat), n, dims); });
 }
 

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <cstring>
 
@@ -172,6 +173,7 @@ Recording parse_recording(const std::string& text, const std::string& source) {
       if (h.sensor_rate_hz <= 0 || h.physics_rate_hz <= 0) throw InputError(where + ": rates must be positive");
       h.layout = layout_from_json(jf::member(j, "layout", where), where + ": field 'layout'");
       if (j.contains("info")) {
+        jf::require_object(j["info"], where + ": field 'info'");
         for (const auto& [k, v] : j["info"].items()) h.info[k] = jf::finite_number(v, where + ": field 'info." + k + "'");
       }
       have_header = true;
@@ -204,6 +206,12 @@ Recording parse_recording(const std::string& text, const std::string& source) {
     if (j.contains("adc")) {
       Eigen::VectorXd adc;
       image_from_json(j["adc"], layout, where + ": field 'adc'", adc);
+      // Whole counts that fit an int (casting anything else is undefined behaviour).
+      for (Eigen::Index i = 0; i < adc.size(); ++i) {
+        if (adc[i] != std::floor(adc[i]) || std::abs(adc[i]) > 2147483647.0) {
+          throw InputError(where + ": field 'adc': " + std::to_string(adc[i]) + " is not a whole ADC count");
+        }
+      }
       f.sensors.adc = adc.cast<int>();
     }
     rec.frames.push_back(std::move(f));
