@@ -129,6 +129,8 @@ TEST(GraspDataset, MalformedFilesNameLineAndField) {
       {edit_line(good, 0, "\"grip_force_n\"", "\"grip_force\""), "grasps.jsonl:1: unknown field 'grip_force'"},
       {edit_line(good, 0, "\"position\":\"cm\"", "\"position\":\"mm\""), "grasps.jsonl:1: units.position is 'mm'"},
       {edit_line(good, 0, "\"rows\":8", "\"rows\":7"), "grasps.jsonl:1: layout.pads[0].cell_centers_cm: 64 rows; expected 56"},
+      {edit_line(good, 0, "\"rows\":8", "\"pitch_cm\":2,\"rows\":8"), "grasps.jsonl:1: layout.pads[0]: unknown field 'pitch_cm'"},
+      {edit_line(good, 0, "\"layout\":{\"pads\"", "\"layout\":{\"sensor\":1,\"pads\""), "grasps.jsonl:1: layout: unknown field 'sensor'"},
       {edit_line(good, 0, "\"grasp_count\":2", "\"grasp_count\":3"), "declares grasp_count 3 but the file has 2"},
       {edit_line(good, 2, "\"index\":1", "\"index\":0"), "grasps.jsonl:3: index: grasp 0 appears twice"},
       {edit_line(good, 1, "\"index\":0", "\"index\":-1"), "grasps.jsonl:2: index: -1 is out of range"},
