@@ -79,7 +79,7 @@ bool LocalizationController::fit() {
     file->symmetry_deg = data->symmetry_deg;
     file->features = setup.features;
     file->frames = setup.frames;
-    file->trained_on_file = "(collected in the studio)";
+    file->trained_on_file = "grasps collected in the studio";
     file->trained_on_grasps = static_cast<int>(grasps.size());
     file->model = loc::fit_model(s.method, grasps, setup.params, setup.seed);
     p.set(1.0, "done");

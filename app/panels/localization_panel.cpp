@@ -46,7 +46,8 @@ class LocalizationPanel final : public Panel {
 
     // The model.
     if (const auto m = L.model(st.method)) {
-      ImGui::Text("model: %s, %d grasps (%s)", loc::method_name(st.method).c_str(), m->trained_on_grasps, m->trained_on_file.c_str());
+      ImGui::Text("model: %s, %d grasps", loc::method_name(st.method).c_str(), m->trained_on_grasps);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("trained on %s", m->trained_on_file.c_str());
     } else {
       ImGui::TextDisabled("no %s model for %s yet", loc::method_name(st.method).c_str(), st.object.c_str());
     }
@@ -80,9 +81,9 @@ class LocalizationPanel final : public Panel {
     ImGui::BeginDisabled(!L.shown() || !L.has_model());
     if (ImGui::Button("Estimate again")) L.estimate_again();
     ImGui::EndDisabled();
-    ImGui::SetNextItemWidth(w * 0.9f);
+    ImGui::SetNextItemWidth(w * 0.62f);
     float p[3] = {static_cast<float>(pose_.x_cm), static_cast<float>(pose_.y_cm), static_cast<float>(pose_.angle_deg)};
-    if (ImGui::DragFloat3("x, y cm, deg", p, 0.1f)) pose_ = {p[0], p[1], p[2]};
+    if (ImGui::DragFloat3("x y cm, deg", p, 0.1f)) pose_ = {p[0], p[1], p[2]};
     ImGui::EndDisabled();
     if (L.grasping()) ImGui::TextDisabled("grasping and localizing ...");
     if (!L.error().empty()) {
@@ -101,7 +102,7 @@ class LocalizationPanel final : public Panel {
           ImGui::TextColored(ImVec4(1.0f, 0.67f, 0.25f, 1.0f), "2nd mode  %+6.2f %+6.2f cm %+7.1f deg", 100 * e.modes[1].pose.x,
                              100 * e.modes[1].pose.y, rad_to_deg(e.modes[1].pose.theta));
         }
-        ImGui::Text("error %.2f cm, %.1f deg (%s, %d observations)", sh->position_error_cm, sh->angle_error_deg,
+        ImGui::TextWrapped("error %.2f cm, %.1f deg (%s, %d observations)", sh->position_error_cm, sh->angle_error_deg,
                     loc::method_name(sh->method).c_str(), e.observation_count);
       } else if (sh->estimate) {
         ImGui::TextDisabled("no observation above the threshold: nothing to localize");

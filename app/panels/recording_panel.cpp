@@ -53,7 +53,11 @@ class RecordingPanel final : public Panel {
       ImGui::PopTextWrapPos();
     }
     switch (st) {
-      case TakeState::kIdle: ImGui::TextDisabled("drag the gripper while recording; frames go to disk as they come"); break;
+      case TakeState::kIdle:
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextDisabled("drag the gripper while recording; frames go to disk as they come");
+        ImGui::PopTextWrapPos();
+        break;
       case TakeState::kRecording:
         ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "REC %.1f s, %lld frames", tl.duration_s(), rec.take_frames());
         break;

@@ -139,6 +139,8 @@ class TactilePanel final : public Panel {
   static void draw_poses(Studio& s, const HeatmapLayout& geo, ImVec2 o, ImDrawList* dl) {
     const auto& shown = s.localization().shown();
     if (!shown || !s.view().show_localization) return;
+    // Keep the marks on this pad's map (a far mode would cross into the other map).
+    dl->PushClipRect(o, ImVec2(o.x + float(geo.width()), o.y + float(geo.height())), true);
     auto pose_marker = [&](double x_m, double y_m, double theta_rad, ImU32 color, float radius) {
       const Eigen::Vector2d c = geo.canvas_point({x_m, y_m});
       const Eigen::Vector2d tip = geo.canvas_point({x_m + 0.04 * std::cos(theta_rad), y_m + 0.04 * std::sin(theta_rad)});
@@ -153,6 +155,7 @@ class TactilePanel final : public Panel {
       if (modes.size() > 1) pose_marker(modes[1].pose.x, modes[1].pose.y, modes[1].pose.theta, IM_COL32(255, 170, 60, 220), 4.0f);
       pose_marker(shown->estimate->pose.x, shown->estimate->pose.y, shown->estimate->pose.theta, IM_COL32(255, 60, 200, 255), 5.0f);
     }
+    dl->PopClipRect();
   }
 
   // During (and after) a skill run: each component's desired (dashed) and sensed trajectory.
