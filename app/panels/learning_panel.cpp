@@ -38,13 +38,14 @@ class LearningPanel final : public Panel {
       }
       ImGui::EndCombo();
     }
-    ImGui::SetNextItemWidth(w * 0.3f);
+    ImGui::SetNextItemWidth(w * 0.25f);
     ImGui::SliderInt("updates", &st.updates, 1, 20);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(w * 0.25f);
     ImGui::SliderInt("runs", &st.runs, 1, 5);
-    ImGui::SetNextItemWidth(w * 0.3f);
-    ImGui::SliderInt("episodes/set", &st.episodes, 2, 40);
+    ImGui::SetNextItemWidth(w * 0.25f);
+    ImGui::SliderInt("episodes", &st.episodes, 2, 40);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("episodes per set (per policy update)");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(w * 0.25f);
     ImGui::SliderInt("threads", &st.threads, 1, 8);
@@ -102,7 +103,7 @@ class LearningPanel final : public Panel {
     if (points.empty()) return;
     std::vector<ErrorBarPoint> pts;
     for (const auto& p : points) pts.push_back({static_cast<double>(p.set), p.mean, p.standard_error});
-    ImGui::Text("mean reward per update (bars: standard error over runs)");
+    ImGui::TextWrapped("mean reward per update (bars: standard error over runs)");
     plot_error_bars("##reward", pts, ImVec2(w, 90.0f), IM_COL32(120, 220, 140, 255));
     if (const auto& r = L.result()) {
       ImGui::Text("last set %.4g +- %.2g; zero feedback %.4g +- %.2g", r->sets.back().mean, r->sets.back().standard_error,
