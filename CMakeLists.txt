@@ -16,6 +16,10 @@ if(CCACHE_PROGRAM)
 endif()
 
 # TACTUS_SANITIZE: empty, "address" (ASan + UBSan) or "thread" (TSan).
+# Test programs the ASan build leaves out (label no-asan there) to keep CI within its time limit;
+# their modules are covered under ASan by other programs (docs/hardening.md has which).
+set(TACTUS_ASAN_SKIP "tactus_tests_algorithms_localization;tactus_tests_engine_grasp_dataset;tactus_tests_engine_plot_png;tactus_tests_cli_dmp_reps;tactus_tests_cli_reproduce"
+    CACHE STRING "Test programs not built or run in the ASan stage")
 set(TACTUS_SANITIZE "" CACHE STRING "Sanitizer build: '', 'address' or 'thread'")
 if(TACTUS_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -164,6 +168,9 @@ if(TACTUS_BUILD_TESTS)
         list(APPEND labels ${m})
       endforeach()
     endforeach()
+    if(TACTUS_SANITIZE STREQUAL "address" AND name IN_LIST TACTUS_ASAN_SKIP)
+      list(APPEND labels no-asan)
+    endif()
     list(REMOVE_DUPLICATES labels)
     set_property(GLOBAL APPEND PROPERTY TACTUS_TESTS_ALL ${name})
     foreach(l ${labels})

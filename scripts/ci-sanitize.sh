@@ -5,7 +5,8 @@
 #   asan  AddressSanitizer + UndefinedBehaviorSanitizer build (gcc, -O1 -g1, assertions on; no app,
 #         renderer or benchmarks) in $ASAN_DIR of the libraries, tactus-headless, every test program
 #         of tests/algorithms, tests/engine and tests/headless except those labelled `long` or
-#         `no-asan` (target tactus_tests_sanitize), and the fuzz corpus replays; then ctest there
+#         `no-asan` or named in the CMake list TACTUS_ASAN_SKIP (target tactus_tests_sanitize), and
+#         the fuzz corpus replays; then ctest there
 #         without the tests labelled `slow`, `long` or `no-asan`.
 #   tsan  ThreadSanitizer build in $TSAN_DIR of the programs labelled `threaded` (target
 #         tactus_tests_threaded, which also builds the libraries and tactus-headless), and ctest -L
@@ -13,7 +14,8 @@
 #
 # usage: scripts/ci-sanitize.sh [asan|tsan|all]      (default all)
 # env:   JOBS (default nproc), ASAN_DIR (build/asan), TSAN_DIR (build/tsan),
-#        ASAN_CTEST_ARGS (default "-LE slow|long|no-asan"), CTEST_TIMEOUT (default 900 s per test)
+#        ASAN_CTEST_ARGS (default "-LE slow|long|no-asan -E _NOT_BUILT$": programs left out of the
+#        build leave a placeholder test without labels), CTEST_TIMEOUT (default 900 s per test)
 #
 # A test program joins a label with a line "// tactus-test-labels: threaded" (or slow, long,
 # no-asan) in one of its sources; everything else is picked up as it is added. -g1 (line tables
@@ -25,7 +27,7 @@ what=${1:-all}
 JOBS=${JOBS:-$(nproc)}
 ASAN_DIR=${ASAN_DIR:-build/asan}
 TSAN_DIR=${TSAN_DIR:-build/tsan}
-ASAN_CTEST_ARGS=${ASAN_CTEST_ARGS:--LE slow|long|no-asan}
+ASAN_CTEST_ARGS=${ASAN_CTEST_ARGS:--LE slow|long|no-asan -E _NOT_BUILT$}
 CTEST_TIMEOUT=${CTEST_TIMEOUT:-900}
 
 common=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" "-DCMAKE_C_FLAGS_DEBUG=-O1 -g1"
