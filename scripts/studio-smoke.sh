@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# End-to-end smoke test of the desktop studio with real X input events (xdotool), no recording:
-# starts the app, presses on the gripper, drags it down until the held spatula presses on the
-# table, holds, lets go, and leaves a summary (JSON), a status file and a screenshot in OUTDIR.
+# End-to-end smoke test of the desktop studio with real X input events (xdotool): starts the app,
+# starts a recording (F5), presses on the gripper, drags it down until the held spatula presses on
+# the table, holds, lets go, stops and saves the recording (F5, Ctrl+S) as
+# OUTDIR/recordings/demo_00.jsonl, and leaves a summary (JSON), a status file and a screenshot in OUTDIR.
 #
 #   scripts/studio-smoke.sh APP OUTDIR            # needs a display; without one, run it as
 #   scripts/with-xvfb.sh scripts/studio-smoke.sh build/studio/tactus /tmp/smoke
@@ -13,10 +14,10 @@ app=${1:?usage: studio-smoke.sh APP OUTDIR}
 out=${2:?usage: studio-smoke.sh APP OUTDIR}
 limit=${SMOKE_SECONDS:-120}   # the app's own time limit, in case this script dies
 mkdir -p "$out"
-rm -f "$out/status.json" "$out/summary.json" "$out/screenshot.png"
+rm -rf "$out/status.json" "$out/summary.json" "$out/screenshot.png" "$out/recordings"
 
 "$app" --scene scrape --seconds "$limit" --status "$out/status.json" --summary "$out/summary.json" \
-  --screenshot "$out/screenshot.png" &
+  --screenshot "$out/screenshot.png" --record-dir "$out/recordings" &
 pid=$!
 trap 'kill "$pid" 2>/dev/null || true' EXIT
 
@@ -35,20 +36,20 @@ x=$((wx + gx))
 y=$((wy + gy))
 echo "studio-smoke: display $DISPLAY, window at $wx,$wy, gripper at window pixel $gx,$gy"
 
+# Keys: a bare Xvfb has no window manager; focus the window, then send the keys to it.
+wid=$(xdotool search --all --pid "$pid" --name "Tactus studio" | head -n 1 || true)
+[ -n "$wid" ] || echo "studio-smoke: window not found for the keys" >&2
+keys() { [ -z "$wid" ] || { xdotool windowfocus "$wid" 2> /dev/null || true; xdotool key --window "$wid" "$@"; }; }
+keys F5 sleep 0.2  # start recording
+
 # One xdotool process for the whole drag (starting a process per motion is slow on a loaded
 # machine): press on the gripper, 220 px down in 44 steps over about 2 s, hold 2 s, let go.
 drag=(mousemove "$x" "$y" sleep 0.3 mousedown 1 sleep 0.1)
 for i in $(seq 1 44); do drag+=(mousemove "$x" $((y + 5 * i)) sleep 0.045); done
 drag+=(sleep 2.0 mouseup 1 sleep 0.5)
 xdotool "${drag[@]}"
-# Keys: a bare Xvfb has no window manager; focus the window, then send the keys to it.
-wid=$(xdotool search --all --pid "$pid" --name "Tactus studio" | head -n 1 || true)
-if [ -n "$wid" ]; then
-  xdotool windowfocus "$wid" 2> /dev/null || true
-  xdotool key --window "$wid" F1 sleep 0.3 key --window "$wid" Escape sleep 0.3  # help on, help off
-else
-  echo "studio-smoke: window not found for the keys" >&2
-fi
+keys F5 sleep 0.3 key --window "$wid" ctrl+s sleep 0.3  # stop and save the recording
+keys F1 sleep 0.3 key --window "$wid" Escape sleep 0.3  # help on, help off
 # End the app the way a person's kill would: SIGTERM; it still writes its screenshot and summary.
 kill -TERM "$pid"
 wait "$pid"

@@ -90,38 +90,6 @@ class StudioSmoke : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST(StudioCli, BadInputExitsWith2BeforeOpeningAWindow) {
-  const std::string app = TACTUS_APP_BIN;
-  EXPECT_EQ(shell("env -u DISPLAY -u WAYLAND_DISPLAY " + app + " --scene nosuch 2> /dev/null"), 2);
-  EXPECT_EQ(shell(app + " --width 0 2> /dev/null"), 2);
-  EXPECT_EQ(shell(app + " --frobnicate 2> /dev/null"), 2);
-  EXPECT_EQ(shell(app + " --help > /dev/null"), 0);
-}
-
-TEST_F(StudioSmoke, XdotoolDragsTheGripperIntoTheTable) {
-  if (!have("Xvfb") || !have("xdotool")) GTEST_SKIP() << "needs Xvfb and xdotool";
-  const std::string cmd = with_xvfb() + (kSource / "scripts" / "studio-smoke.sh").string() + " " + TACTUS_APP_BIN +
-                          " " + dir_.string() + " > " + (dir_ / "log.txt").string() + " 2>&1";
-  ASSERT_EQ(shell(cmd), 0) << "see " << dir_ / "log.txt";
-  const auto s = summary();
-  expect_pressed_into_table(s, dir_ / "screenshot.png");
-  EXPECT_GE(s.at("key_presses").get<int>(), 2) << "F1 and Escape arrived through X";
-  EXPECT_FALSE(s.at("help_open_at_exit").get<bool>());
-  std::cout << "[ measured ] xdotool run: " << s.at("fps_mean") << " fps mean, p95 frame " << s.at("frame_ms_p95")
-            << " ms, launch to first frame " << s.at("launch_to_first_frame_s") << " s, sim behind after start-up "
-            << s.at("sim_behind_after_startup_s") << " s\n";
-}
-
-TEST_F(StudioSmoke, InputScriptDragsTheGripperIntoTheTable) {
-  if (!have("Xvfb")) GTEST_SKIP() << "needs Xvfb";
-  const fs::path script = fs::path(TACTUS_TEST_DATA_DIR).parent_path() / "app" / "data" / "press_into_table.script";
-  const std::string cmd = with_xvfb() + TACTUS_APP_BIN + " --input-script " + script.string() + " --summary " +
-                          (dir_ / "summary.json").string() + " --screenshot " + (dir_ / "screenshot.png").string() +
-                          " > " + (dir_ / "log.txt").string() + " 2>&1";
-  ASSERT_EQ(shell(cmd), 0) << "see " << dir_ / "log.txt";
-  expect_pressed_into_table(summary(), dir_ / "screenshot.png");
-}
-
 // The largest cell pressure of each frame, and how many frames press at all.
 struct PressureSummary {
   long long frames = 0, with_pressure = 0;
@@ -138,6 +106,46 @@ PressureSummary pressure_summary(const tactus::io::Recording& r) {
     }
   }
   return p;
+}
+
+TEST(StudioCli, BadInputExitsWith2BeforeOpeningAWindow) {
+  const std::string app = TACTUS_APP_BIN;
+  EXPECT_EQ(shell("env -u DISPLAY -u WAYLAND_DISPLAY " + app + " --scene nosuch 2> /dev/null"), 2);
+  EXPECT_EQ(shell(app + " --width 0 2> /dev/null"), 2);
+  EXPECT_EQ(shell(app + " --frobnicate 2> /dev/null"), 2);
+  EXPECT_EQ(shell(app + " --help > /dev/null"), 0);
+}
+
+TEST_F(StudioSmoke, XdotoolDragsTheGripperIntoTheTable) {
+  if (!have("Xvfb") || !have("xdotool")) GTEST_SKIP() << "needs Xvfb and xdotool";
+  const std::string cmd = with_xvfb() + (kSource / "scripts" / "studio-smoke.sh").string() + " " + TACTUS_APP_BIN +
+                          " " + dir_.string() + " > " + (dir_ / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(shell(cmd), 0) << "see " << dir_ / "log.txt";
+  const auto s = summary();
+  expect_pressed_into_table(s, dir_ / "screenshot.png");
+  EXPECT_GE(s.at("key_presses").get<int>(), 5) << "F5, F5, Ctrl+S, F1 and Escape arrived through X";
+  // The recording made with real X keys holds the press.
+  const auto& demos = s.at("recording").at("demonstrations");
+  ASSERT_EQ(demos.size(), 1u) << s.at("recording").dump(2);
+  const tactus::io::Recording r = tactus::io::read_recording(dir_ / "recordings" / "demo_00.jsonl");
+  const PressureSummary p = pressure_summary(r);
+  EXPECT_GT(p.frames, 50);
+  EXPECT_GT(p.with_pressure, 0);
+  EXPECT_GT(p.max_rise_kpa, 2.0) << "the blade pressed on the table while recording";
+  EXPECT_FALSE(s.at("help_open_at_exit").get<bool>());
+  std::cout << "[ measured ] xdotool run: " << s.at("fps_mean") << " fps mean, p95 frame " << s.at("frame_ms_p95")
+            << " ms, launch to first frame " << s.at("launch_to_first_frame_s") << " s, sim behind after start-up "
+            << s.at("sim_behind_after_startup_s") << " s\n";
+}
+
+TEST_F(StudioSmoke, InputScriptDragsTheGripperIntoTheTable) {
+  if (!have("Xvfb")) GTEST_SKIP() << "needs Xvfb";
+  const fs::path script = fs::path(TACTUS_TEST_DATA_DIR).parent_path() / "app" / "data" / "press_into_table.script";
+  const std::string cmd = with_xvfb() + TACTUS_APP_BIN + " --input-script " + script.string() + " --summary " +
+                          (dir_ / "summary.json").string() + " --screenshot " + (dir_ / "screenshot.png").string() +
+                          " > " + (dir_ / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(shell(cmd), 0) << "see " << dir_ / "log.txt";
+  expect_pressed_into_table(summary(), dir_ / "screenshot.png");
 }
 
 TEST_F(StudioSmoke, RecordingPanelKeysRecordAndSaveADemonstrationOfThePress) {
