@@ -178,8 +178,12 @@ if(TACTUS_BUILD_TESTS)
         set_property(GLOBAL APPEND PROPERTY TACTUS_TESTS_LABELLED_${l} ${name})
       endif()
     endforeach()
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                         PROPERTIES LABELS "${labels}")
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+    # The labels are set by a script ctest reads after the discovered tests (a list given through
+    # gtest_discover_tests' PROPERTIES loses all but its first element on the way).
+    set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+    file(WRITE ${label_script} "if(DEFINED ${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
   endfunction()
   function(tactus_test_suite name dir)
     file(GLOB top CONFIGURE_DEPENDS ${dir}/*.cpp)
