@@ -246,6 +246,24 @@ TEST(Localization, AGraspAtAChosenPoseIsLocalizedAndBecomesTheScene) {
   // The grasp's world is the session's now: the viewport shows the held screwdriver.
   EXPECT_EQ(session.scene_source(), "grasp: screwdriver");
   ASSERT_NE(session.world().held_object(), nullptr);
+
+  // A model file as `localize fit` writes it loads into another panel and localizes the same frame
+  // to the same pose.
+  const fs::path model = fs::temp_directory_path() / ("tactus_app_loc_" + std::to_string(::getpid()) + ".json");
+  io::write_localization_model(model, *L.model(localization::Method::kVoting));
+  LocalizationController other(session);
+  other.settings.object = "hammer";
+  other.load_model(model.string());
+  fs::remove(model);
+  EXPECT_EQ(other.settings.object, "screwdriver");
+  ASSERT_TRUE(other.has_model());
+  const auto again = localize_frame(*other.model(localization::Method::kVoting), shown.frame.pressure, 0);
+  const auto first = localize_frame(*L.model(localization::Method::kVoting), shown.frame.pressure, 0);
+  ASSERT_TRUE(again.valid);
+  EXPECT_NEAR(again.pose.x, first.pose.x, 1e-9);
+  EXPECT_NEAR(again.pose.y, first.pose.y, 1e-9);
+  EXPECT_NEAR(again.pose.theta, first.pose.theta, 1e-9);
+  EXPECT_THROW(other.load_model("/no/such/model.json"), std::exception);
 }
 
 // Every panel drawn by ImGui without a backend in the states the skill side gives them: a skill
