@@ -1,7 +1,7 @@
 #pragma once
 // A panel of the studio window. Each panel is one file in app/panels/, draws the state of the
-// Studio with ImGui and posts intents; it owns no model state. Later panels (recording, learning,
-// localization) are added by writing one more Panel and listing it in app/ui.cpp.
+// Studio with ImGui and posts intents; it owns no model state (that lives in the GUI-free
+// controllers of app/). A new panel is one more Panel listed in app/ui.cpp.
 #include <memory>
 #include <string>
 
@@ -29,7 +29,5 @@ std::unique_ptr<Panel> make_tactile_panel();
 std::unique_ptr<Panel> make_recording_panel();
 std::unique_ptr<Panel> make_learning_panel();
 std::unique_ptr<Panel> make_localization_panel();
-// A greyed-out panel saying what will come and from which issue.
-std::unique_ptr<Panel> make_placeholder_panel(std::string title, std::string note);
 
 }  // namespace tactus::app
