@@ -1,12 +1,14 @@
 # Two entry points (see README.md):
 #   make run   install what is missing, build, start the desktop app
-#   make test  install what is missing, build, run the whole test suite, then the sanitizer stages
-#              (scripts/ci-sanitize.sh: ASan+UBSan and TSan builds of the tests; SANITIZE=0 skips them)
+#   make test  install what is missing, build, run the whole test suite (but the `long` soak test),
+#              then the sanitizer stage(s) of scripts/ci-sanitize.sh: SANITIZE=asan (default: the
+#              ASan+UBSan build of the tests), tsan, all (both), 0 (none). TSan is not in the default
+#              because both stages together do not fit the CI time limit yet (docs/hardening.md).
 BUILD_DIR ?= build/release
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
-SANITIZE ?= 1
+SANITIZE ?= asan
 FUZZ_SECONDS ?= 60
 
 .PHONY: run test test-sanitize fuzz setup configure build bench clean
@@ -31,9 +33,9 @@ ifneq ($(SANITIZE),0)
 	@$(MAKE) --no-print-directory test-sanitize
 endif
 
-# ASan+UBSan build of every test program (build/asan), TSan build of the threaded ones (build/tsan).
+# ASan+UBSan build of the test programs (build/asan) and/or TSan build of the threaded ones (build/tsan).
 test-sanitize: setup
-	JOBS=$(JOBS) ./scripts/ci-sanitize.sh all
+	JOBS=$(JOBS) ./scripts/ci-sanitize.sh $(if $(filter 1,$(SANITIZE)),all,$(SANITIZE))
 
 # libFuzzer run of every loader target, FUZZ_SECONDS each (clang; build/fuzz).
 fuzz:
