@@ -121,6 +121,10 @@ void soak(const std::string& scene_name, std::uint64_t seed) {
       w.gripper().open(0.11);
       gripped = false;
       ASSERT_EQ(drag(w, sensor, w.gripper().target(), 1.5, gripped, s), "") << scene_name << " at t = " << w.time_s() << " s, drop";
+      // Back up to the start pose first: grip_in_hand places the tool between the pads at once, and
+      // with the hand low after a press the spatula's blade would be put into the table (the first
+      // full run failed so at t = 259 s: "11.6 cm into the table").
+      ASSERT_EQ(drag(w, sensor, start, 1.0, gripped, s), "") << scene_name << " at t = " << w.time_s() << " s, lift";
       const scene::InHandPose p{home.x_cm + rng.uniform(-2.0, 2.0), home.y_cm + rng.uniform(-2.0, 2.0),
                                 home.angle_deg + rng.uniform(-15.0, 15.0)};
       try {
