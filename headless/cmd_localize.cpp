@@ -1,3 +1,4 @@
+#include <algorithm>
 // tactus-headless localize, localize fit, localize infer, localize synth: in-hand localization
 // (docs/localization.md).
 #include <string>
@@ -54,6 +55,35 @@ std::vector<OptionSpec> with(std::vector<OptionSpec> head, const std::vector<Opt
 
 loc::Method method_arg(const Args& args) { return loc::method_from_name(args.choice("--method", kMethods)); }
 
+// A method's own options given with another method would be silently ignored; say so instead.
+void reject_options_of_other_methods(const Args& args, loc::Method method) {
+  struct Scope {
+    const char* flag;
+    std::vector<loc::Method> methods;
+    const char* names;
+  };
+  using M = loc::Method;
+  const Scope scopes[] = {
+      {"--neighbors", {M::kVoting}, "voting"},
+      {"--relative-pose", {M::kVoting}, "voting"},
+      {"--grid-rotations", {M::kVoting}, "voting"},
+      {"--bandwidth-cm", {M::kVoting, M::kPhor}, "voting and phor"},
+      {"--bandwidth-deg", {M::kVoting, M::kPhor}, "voting and phor"},
+      {"--mean-shift-starts", {M::kVoting, M::kPhor}, "voting and phor"},
+      {"--icp-init", {M::kIcp}, "icp"},
+      {"--icp-starts", {M::kIcp}, "icp"},
+      {"--icp-weight", {M::kIcp}, "icp"},
+      {"--icp-iterations", {M::kIcp}, "icp"},
+      {"--codebook", {M::kPhor}, "phor"},
+      {"--particles", {M::kPhor}, "phor"},
+  };
+  for (const auto& sc : scopes) {
+    if (!args.has(sc.flag)) continue;
+    if (std::find(sc.methods.begin(), sc.methods.end(), method) != sc.methods.end()) continue;
+    throw InputError(args.prefix() + ": " + sc.flag + " applies to " + sc.names + " only, not to --method " + loc::method_name(method));
+  }
+}
+
 tasks::LocalizationSetup setup_from(const Args& args, loc::Method method) {
   tasks::LocalizationSetup s;
   s.method = method;
@@ -91,6 +121,7 @@ tasks::LocalizationSetup setup_from(const Args& args, loc::Method method) {
   v.prior = prior;
   p.prior = prior;
   s.params.icp.prior = prior;
+  reject_options_of_other_methods(args, method);
   auto& i = s.params.icp;
   i.init = loc::icp_init_from_name(args.choice_or("--icp-init", {"identity", "centroid", "multistart"}, "multistart"));
   i.starts = static_cast<int>(args.integer_or("--icp-starts", 12, 1, 360));
@@ -166,6 +197,9 @@ Command evaluate_command() {
             const std::string cv_name = args.choice("--cv", {"loo", "l10o"});
             const auto setup = setup_from(args, method);
             const int group_size = static_cast<int>(args.integer_or("--group-size", 10, 1, 100000000));
+            if (cv_name == "loo" && args.has("--group-size")) {
+              throw InputError(args.prefix() + ": --group-size applies to --cv l10o only (leave-one-out holds out one grasp)");
+            }
             const int max_modes = modes_arg(args);
             const io::GraspDataset data = io::read_grasp_dataset(path);
             const auto cv = cv_name == "loo" ? tasks::CrossValidation::kLeaveOneOut : tasks::CrossValidation::kLeaveGroupOut;

@@ -33,6 +33,12 @@ std::array<PadCalibration, 2> calibrate_pads(const scene::SceneSpec& scene, cons
                                              std::uint64_t seed, const std::function<void(int, int)>& progress) {
   if (scene.objects.empty()) throw InputError("calibration scene '" + scene.name + "' has no probe object");
   const scene::ObjectModel probe = scene.objects.front().model;
+  // The regression assumes a compact contact under one cell: a single ball (the thesis's probe).
+  const bool ball = probe.parts.size() == 1 && probe.parts.front().shape == scene::PartShape::kSphere;
+  if (!ball) {
+    throw InputError("calibration scene '" + scene.name + "': its first object '" + probe.name +
+                     "' is not a probe ball (one sphere part); use the scene 'calibration' or a scene whose first object is a ball");
+  }
   const auto layout = sensors::make_layout(scene.tactile, scene.gripper.pad_shift_m);
   Rng rng(seed);
   std::array<PadCalibration, 2> result{};

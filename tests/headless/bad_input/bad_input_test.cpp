@@ -175,8 +175,7 @@ const std::vector<Case>& rows() {
       {"calibrate_missing_scene_value", "calibrate", "missing", {"calibrate", "--scene"}, {"--scene needs a value"}},
       {"calibrate_force_not_a_number", "calibrate", "malformed", {"calibrate", "--force", "abc"}, {"--force", "'abc' is not a number", "0.5 .. 50"}},
       {"calibrate_pad_2", "calibrate", "out-of-range", {"calibrate", "--pad", "2"}, {"--pad", "'2' is not allowed", "0|1"}},
-      {"calibrate_scene_without_probe", "calibrate", "contradictory", {"calibrate", "--scene", "scrape", "--pad", "0"}, {"probe"}, "",
-       "calibrates with whatever object the scene holds first (the spatula) and exits 0"},
+      {"calibrate_scene_without_probe", "calibrate", "contradictory", {"calibrate", "--scene", "scrape", "--pad", "0"}, {"not a probe ball", "calibration"}},
       // teach
       {"teach_missing_demos", "teach", "missing", {"teach", "--task", "scrape", "--out", "{D}/adir"}, {"missing required option --demos", "1 .. 100"}},
       {"teach_demos_not_an_integer", "teach", "malformed", {"teach", "--task", "scrape", "--demos", "two", "--out", "{D}/adir"},
@@ -301,11 +300,9 @@ const std::vector<Case>& rows() {
        {"localize", "--data", "{D}/grasps.jsonl", "--method", "voting", "--cv", "loo", "--relative-pose", "hand", "--grid-rotations", "4"},
        {"--grid-rotations 4 needs --relative-pose patch"}},
       {"localize_group_size_with_loo", "localize", "contradictory",
-       {"localize", "--data", "{D}/grasps.jsonl", "--method", "voting", "--cv", "loo", "--group-size", "5"}, {"--group-size", "l10o"}, "",
-       "--group-size is ignored with --cv loo (exit 0)"},
+       {"localize", "--data", "{D}/grasps.jsonl", "--method", "voting", "--cv", "loo", "--group-size", "5"}, {"--group-size", "l10o"}},
       {"localize_option_of_another_method", "localize", "contradictory",
-       {"localize", "--data", "{D}/grasps.jsonl", "--method", "icp", "--cv", "loo", "--codebook", "4"}, {"--codebook", "phor"}, "",
-       "options of another method (--codebook with icp) are ignored (exit 0)"},
+       {"localize", "--data", "{D}/grasps.jsonl", "--method", "icp", "--cv", "loo", "--codebook", "4"}, {"--codebook", "phor"}},
       // localize fit
       {"localize_fit_missing_out", "localize fit", "missing", {"localize", "fit", "--data", "{D}/grasps.jsonl", "--method", "voting"}, {"missing required option --out"}},
       {"localize_fit_data_not_json", "localize fit", "malformed", {"localize", "fit", "--data", "{D}/bad.json", "--method", "voting", "--out", "{K}"},

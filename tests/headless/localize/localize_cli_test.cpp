@@ -316,7 +316,7 @@ TEST(ReproduceLocalizationCli, TablesAreTheLocalizeCommandsNumbers) {
   const Json j = Json::parse(r.out);
   for (const char* cv : {"loo", "l10o"}) {
     const CliRun l = s.run(std::string("localize --data out/grasps_screwdriver.jsonl --method voting --cv ") + cv +
-                           " --group-size 3 --seed 5 --json");
+                           (std::string(cv) == "l10o" ? " --group-size 3" : "") + " --seed 5 --json");
     ASSERT_EQ(l.status, 0) << l.err;
     const Json e = Json::parse(l.out);
     const std::string key = std::string(cv) + "_position_cm", akey = std::string(cv) + "_angle_deg";
