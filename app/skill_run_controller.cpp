@@ -9,21 +9,6 @@
 
 namespace tactus::app {
 
-namespace {
-
-// The episode's divergence test (tasks::EpisodeRunner): a non-finite or implausibly fast body.
-bool finite_and_slow(const world::World& w, double max_speed) {
-  for (const auto& b : w.bodies()) {
-    if (b->body->isStaticObject()) continue;
-    const Eigen::Vector3d p = b->com_pose().translation();
-    const Eigen::Vector3d v = b->linear_velocity();
-    if (!p.allFinite() || !v.allFinite() || v.norm() > max_speed) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
 SkillRunController::SkillRunController(SimSession& session, int history) : session_(session), history_(history) {}
 
 SkillRunController::~SkillRunController() { detach(); }
@@ -102,7 +87,7 @@ void SkillRunController::begin(const Pending& p) {
 bool SkillRunController::check_last_step(const world::World& w) {
   // The episode checks after every tenth step; here the check of step i runs before step i + 1.
   if (steps_done_ == 0 || (steps_done_ - 1) % 10 != 0) return true;
-  if (!finite_and_slow(w, options_.max_speed_mps)) {
+  if (!tasks::bodies_finite_and_slow(w, options_.max_speed_mps)) {
     finish(tasks::EpisodeStatus::kDiverged, "physics diverged at t = " + std::to_string(w.time_s()) + " s");
     return false;
   }

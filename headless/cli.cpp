@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "headless/cli.hpp"
 
 #include <charconv>
@@ -276,9 +277,12 @@ int run_cli(const std::vector<std::string>& argv) {
     std::ostringstream out;
     out << "usage: tactus-headless COMMAND [options]   (tactus-headless COMMAND --help for details)\n\n"
            "commands:\n";
+    // The name column fits the longest name, with two spaces before the summary.
+    std::size_t width = 0;
+    for (const auto& c : commands) width = std::max(width, c.spec.name.size());
     for (const auto& c : commands) {
       std::string left = "  " + c.spec.name;
-      if (left.size() < 24) left.resize(24, ' ');
+      left.resize(width + 4, ' ');
       out << left << c.spec.summary << "\n";
     }
     return out.str();

@@ -19,18 +19,6 @@ using Json = jf::Json;
 // reads as "-7.5" instead of "-7.500000000000001"; far below any calibration's precision.
 constexpr int kCellCentreDecimals = 9;
 
-void check_keys(const Json& obj, const std::vector<std::string>& allowed, const std::string& where) {
-  jf::require_object(obj, where);
-  for (const auto& [key, value] : obj.items()) {
-    bool ok = false;
-    for (const auto& a : allowed) ok = ok || a == key;
-    if (!ok) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw InputError(where + ": unknown field '" + key + "' (allowed: " + list + ")");
-    }
-  }
-}
 
 bool valid_symmetry(double deg) {
   if (deg == 0.0) return true;
@@ -179,7 +167,7 @@ GraspDataset parse_grasp_dataset(const std::string& text, const std::string& sou
     if (!j.is_object()) throw InputError(where + ": expected a JSON object on every line");
     if (!have_header) {
       jf::require_format(j, kGraspDatasetFormat, kGraspDatasetVersion, where);
-      check_keys(j, {"format", "version", "object", "symmetry_deg", "grip_force_n", "seed", "source",
+      jf::require_known_keys(j, {"format", "version", "object", "symmetry_deg", "grip_force_n", "seed", "source",
                      "grasp_count", "units", "layout", "notes", "info"},
                  where);
       d.object = jf::text(jf::member(j, "object", where), where + ": object");
@@ -200,7 +188,7 @@ GraspDataset parse_grasp_dataset(const std::string& text, const std::string& sou
       const Json& units = jf::member(j, "units", where);
       const std::vector<std::pair<std::string, std::string>> expected = {
           {"position", "cm"}, {"angle", "deg"}, {"pressure", "kPa"}, {"time", "s"}};
-      check_keys(units, {"position", "angle", "pressure", "time"}, where + ": units");
+      jf::require_known_keys(units, {"position", "angle", "pressure", "time"}, where + ": units");
       for (const auto& [k, v] : expected) {
         const std::string got = jf::text(jf::member(units, k, where + ": units"), where + ": units." + k);
         if (got != v) {
@@ -213,7 +201,7 @@ GraspDataset parse_grasp_dataset(const std::string& text, const std::string& sou
       have_header = true;
       continue;
     }
-    check_keys(j, {"index", "true_pose", "frames", "info"}, where);
+    jf::require_known_keys(j, {"index", "true_pose", "frames", "info"}, where);
     GraspRecord g;
     g.index = static_cast<int>(jf::integer(jf::member(j, "index", where), 0, 2147483647, where + ": index"));
     if (!seen.insert(g.index).second) {
@@ -222,7 +210,7 @@ GraspDataset parse_grasp_dataset(const std::string& text, const std::string& sou
     const Json& tp = jf::member(j, "true_pose", where);
     if (!tp.is_null()) {
       const std::string at = where + ": true_pose";
-      check_keys(tp, {"x_cm", "y_cm", "angle_deg"}, at);
+      jf::require_known_keys(tp, {"x_cm", "y_cm", "angle_deg"}, at);
       scene::InHandPose p;
       p.x_cm = jf::finite_number(jf::member(tp, "x_cm", at), at + ".x_cm");
       p.y_cm = jf::finite_number(jf::member(tp, "y_cm", at), at + ".y_cm");
@@ -235,7 +223,7 @@ GraspDataset parse_grasp_dataset(const std::string& text, const std::string& sou
     }
     for (std::size_t f = 0; f < frames.size(); ++f) {
       const std::string at = where + ": frames[" + std::to_string(f) + "]";
-      check_keys(frames[f], {"t", "pressure_kpa"}, at);
+      jf::require_known_keys(frames[f], {"t", "pressure_kpa"}, at);
       GraspFrame fr;
       fr.t_s = jf::finite_number(jf::member(frames[f], "t", at), at + ".t");
       const Json& pads = jf::member(frames[f], "pressure_kpa", at);

@@ -21,6 +21,19 @@ const Json& member(const Json& object, const std::string& key, const std::string
   return *it;
 }
 
+void require_known_keys(const Json& obj, const std::vector<std::string>& allowed, const std::string& where) {
+  require_object(obj, where);
+  for (const auto& [key, value] : obj.items()) {
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == key;
+    if (!ok) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(where + ": unknown field '" + key + "' (allowed: " + list + ")");
+    }
+  }
+}
+
 double finite_number(const Json& j, const std::string& where) {
   if (!j.is_number()) throw InputError(where + ": expected a number, got " + kind(j));
   const double v = j.get<double>();

@@ -13,6 +13,8 @@ using Json = nlohmann::ordered_json;
 
 const Json& member(const Json& object, const std::string& key, const std::string& where);
 void require_object(const Json& j, const std::string& where);
+// An object whose every key is one of `allowed`; InputError naming the unknown field and the allowed ones.
+void require_known_keys(const Json& obj, const std::vector<std::string>& allowed, const std::string& where);
 double finite_number(const Json& j, const std::string& where);
 long long integer(const Json& j, long long lo, long long hi, const std::string& where);
 std::string text(const Json& j, const std::string& where);

@@ -11,22 +11,6 @@ namespace tactus::io {
 namespace jf = json_fields;
 using Json = nlohmann::ordered_json;
 
-namespace {
-
-void check_keys(const Json& obj, const std::vector<std::string>& allowed, const std::string& where) {
-  jf::require_object(obj, where);
-  for (const auto& [key, value] : obj.items()) {
-    bool ok = false;
-    for (const auto& a : allowed) ok = ok || a == key;
-    if (!ok) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw InputError(where + ": unknown field '" + key + "' (allowed: " + list + ")");
-    }
-  }
-}
-
-}  // namespace
 
 Json layout_to_json(const SensorLayout& layout, int cm_decimals) {
   const double scale = cm_decimals >= 0 ? std::pow(10.0, cm_decimals) : 0.0;
@@ -42,7 +26,7 @@ Json layout_to_json(const SensorLayout& layout, int cm_decimals) {
 
 std::shared_ptr<const SensorLayout> layout_from_json(const Json& j, const std::string& where, bool strict) {
   if (strict) {
-    check_keys(j, {"pads"}, where);
+    jf::require_known_keys(j, {"pads"}, where);
   } else {
     jf::require_object(j, where);
   }
@@ -51,7 +35,7 @@ std::shared_ptr<const SensorLayout> layout_from_json(const Json& j, const std::s
   auto layout = std::make_shared<SensorLayout>();
   for (std::size_t p = 0; p < pads.size(); ++p) {
     const std::string at = where + ".pads[" + std::to_string(p) + "]";
-    if (strict) check_keys(pads[p], {"rows", "cols", "cell_centers_cm"}, at);
+    if (strict) jf::require_known_keys(pads[p], {"rows", "cols", "cell_centers_cm"}, at);
     PadLayout pad;
     pad.rows = static_cast<int>(jf::integer(jf::member(pads[p], "rows", at), 1, 1024, at + ".rows"));
     pad.cols = static_cast<int>(jf::integer(jf::member(pads[p], "cols", at), 1, 1024, at + ".cols"));

@@ -32,19 +32,15 @@ EpisodeRunner::EpisodeRunner(const Skill& skill, scene::SceneSpec scene, Episode
   }
 }
 
-namespace {
-
-bool finite_and_slow(const world::World& w, double max_speed) {
+bool bodies_finite_and_slow(const world::World& w, double max_speed_mps) {
   for (const auto& b : w.bodies()) {
     if (b->body->isStaticObject()) continue;
     const Eigen::Vector3d p = b->com_pose().translation();
     const Eigen::Vector3d v = b->linear_velocity();
-    if (!p.allFinite() || !v.allFinite() || v.norm() > max_speed) return false;
+    if (!p.allFinite() || !v.allFinite() || v.norm() > max_speed_mps) return false;
   }
   return true;
 }
-
-}  // namespace
 
 EpisodeResult EpisodeRunner::run(const Eigen::VectorXd& theta, std::uint64_t seed, bool keep_trace) const {
   if (theta.size() != skill_.feedback_size()) {
@@ -113,7 +109,7 @@ EpisodeResult EpisodeRunner::run(const Eigen::VectorXd& theta, std::uint64_t see
     world.gripper().set_target(target);
     world.step();
     if (i % 10 == 0) {
-      if (!finite_and_slow(world, options_.max_speed_mps)) {
+      if (!bodies_finite_and_slow(world, options_.max_speed_mps)) {
         result.status = EpisodeStatus::kDiverged;
         result.message = "physics diverged at t = " + std::to_string(world.time_s()) + " s";
         break;

@@ -16,6 +16,7 @@
 
 #include "engine/scene/scene_spec.hpp"
 #include "engine/tasks/skill.hpp"
+#include "engine/world/world.hpp"
 
 namespace tactus::tasks {
 
@@ -25,6 +26,10 @@ enum class EpisodeStatus {
   kLostObject,   // the tool slipped out of the grip
 };
 std::string episode_status_name(EpisodeStatus s);
+
+// The divergence test of an episode: every moving body's position and velocity finite and no body
+// faster than `max_speed_mps` (beyond any real motion of the hand). The studio's skill runs use it too.
+bool bodies_finite_and_slow(const world::World& w, double max_speed_mps);
 
 struct EpisodeOptions {
   double extra_s = 0.2;             // run on after the movement's duration

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <vector>
+#include <cstdio>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -73,28 +75,38 @@ TEST(RecordingKill, TeachKilledWhileRecordingKeepsEveryFlushedFrame) {
   child.kill_now();
   ASSERT_TRUE(child.killed_by_sigkill()) << "teach ended by itself before the kill; log:\n" << slurp(log);
 
-  // The first demonstration is complete.
+  // On a busy machine the kill can land a demonstration or more later than the poll saw: the
+  // folder then holds demo_00 .. demo_K, K >= 1, written one after another. Every one but the
+  // last is complete; the last was in progress.
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  ASSERT_GE(names.size(), 2u);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    char expected[32];
+    std::snprintf(expected, sizeof expected, "demo_%02zu.jsonl", i);
+    // Recordings are written in place, not through temporary files: nothing else is left behind.
+    EXPECT_EQ(names[i], expected);
+  }
   const io::Recording a = io::read_recording(first);
-  EXPECT_FALSE(a.truncated);
-  EXPECT_EQ(a.header.task, "scrape");
-  EXPECT_GT(a.frames.size(), 100u);
-  expect_consecutive(a, "demo_00");
+  for (std::size_t i = 0; i + 1 < names.size(); ++i) {
+    const io::Recording done = io::read_recording(dir / names[i]);
+    EXPECT_FALSE(done.truncated) << names[i];
+    EXPECT_EQ(done.header.task, "scrape");
+    EXPECT_GT(done.frames.size(), 100u) << names[i];
+    expect_consecutive(done, names[i]);
+  }
 
   // The one in progress holds every frame that was on disk before the kill, and more may have come.
-  const std::string text = slurp(second);
-  const io::Recording b = io::read_recording(second);
+  const fs::path last = dir / names.back();
+  const std::string text = slurp(last);
+  const io::Recording b = io::read_recording(last);
   EXPECT_EQ(b.header.task, "scrape");
-  EXPECT_GE(static_cast<long>(b.frames.size()), seen_second);
+  if (last == second) EXPECT_GE(static_cast<long>(b.frames.size()), seen_second);
   EXPECT_EQ(static_cast<long>(b.frames.size()), count_lines(text) - 1);  // every complete line is a frame
   EXPECT_EQ(b.truncated, !text.empty() && text.back() != '\n');
-  expect_consecutive(b, "demo_01");
-  EXPECT_NEAR(b.frames.front().sensors.t, a.frames.front().sensors.t, 1e-9);  // both start at the first sample
-
-  // Nothing else was left behind (recordings are written in place, not through temporary files).
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const auto name = e.path().filename().string();
-    EXPECT_TRUE(name == "demo_00.jsonl" || name == "demo_01.jsonl") << name;
-  }
+  expect_consecutive(b, names.back());
+  if (!b.frames.empty()) EXPECT_NEAR(b.frames.front().sensors.t, a.frames.front().sensors.t, 1e-9);  // both start at the first sample
   fs::remove_all(dir.parent_path());
 }
 

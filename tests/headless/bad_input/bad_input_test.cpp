@@ -53,7 +53,10 @@ fs::path fixture_dir() {
       frames += "\n";
       for (int f = 0; f < 4; ++f) {
         frames += std::to_string(0.02 * f);
-        for (int k = 0; k < 128; ++k) frames += "," + std::to_string((k * 7 + f * 13) % 11);
+        for (int k = 0; k < 128; ++k) {
+          frames += ',';  // appended apart: GCC 12 warns falsely (-Wrestrict) on "," + to_string here
+          frames += std::to_string((k * 7 + f * 13) % 11);
+        }
         frames += "\n";
       }
       put("frames.csv", frames);
@@ -422,11 +425,11 @@ std::vector<std::string> listed_commands() {
       continue;
     }
     if (!in_list || line.size() < 3 || line.rfind("  ", 0) != 0) continue;
-    // "  dmp fit               learn ..." : the name ends at the first run of two spaces, and at
-    // the latest at the end of the 22-character name column (headless/cli.cpp pads names to it and
-    // a name of 22 characters runs into its summary).
+    // "  dmp fit                 learn ..." : the name ends at the first run of two spaces
+    // (headless/cli.cpp pads the name column to the longest name plus two).
     const std::string rest = line.substr(2);
-    out.push_back(rest.substr(0, std::min<std::size_t>(rest.find("  "), 22)));
+    const std::size_t end = rest.find("  ");
+    out.push_back(end == std::string::npos ? rest : rest.substr(0, end));
   }
   return out;
 }
