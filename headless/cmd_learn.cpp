@@ -25,46 +25,28 @@ Json learn_json(const std::string& scene, const tasks::Skill& skill, const tasks
   j["sets"] = sets;
   j["zero_feedback"] = {{"mean_reward", r.zero_feedback_mean}, {"standard_error", r.zero_feedback_standard_error}};
   j["improvement"] = r.sets.back().mean - r.sets.front().mean;
-  // Final weights per phase: [phase][motion dim][component], and their mean magnitude per phase.
-  const int k = skill.components(), s = skill.phase_count(), d = static_cast<int>(skill.motion.dims());
-  Json phases = Json::array();
-  const char* axis[] = {"x", "y", "z"};
-  for (int ph = 0; ph < s; ++ph) {
-    Json p;
-    double magnitude = 0;
-    for (int m = 0; m < d; ++m) {
-      Json comps = Json::array();
-      for (int c = 0; c < k; ++c) {
-        const double v = r.final_mean_over_runs[(m * k + c) * s + ph];
-        comps.push_back(v);
-        magnitude += std::abs(v);
+  // Final weights per phase: [phase][motion dim][component], their mean magnitude per phase, and
+  // the standard error of every weight over runs in the same layout (docs/scraping.md).
+  const int k = skill.components(), d = static_cast<int>(skill.motion.dims());
+  const auto by_phase = [&](const Eigen::VectorXd& values) {
+    const char* axis[] = {"x", "y", "z"};
+    Json phases = Json::array();
+    for (int ph = 0; ph < skill.phase_count(); ++ph) {
+      Json p;
+      for (int m = 0; m < d; ++m) {
+        Json comps = Json::array();
+        for (int c = 0; c < k; ++c) comps.push_back(values[tasks::feedback_index(skill, m, c, ph)]);
+        p[m < 3 ? axis[m] : std::to_string(m)] = comps;
       }
-      p[m < 3 ? axis[m] : std::to_string(m)] = comps;
+      phases.push_back(p);
     }
-    p["mean_abs_weight"] = magnitude / (k * d);
-    phases.push_back(p);
-  }
+    return phases;
+  };
+  Json phases = by_phase(r.final_mean_over_runs);
+  const std::vector<double> magnitude = tasks::mean_abs_weight_by_phase(skill, r.final_mean_over_runs);
+  for (std::size_t ph = 0; ph < magnitude.size(); ++ph) phases[ph]["mean_abs_weight"] = magnitude[ph];
   j["final_weights_by_phase"] = phases;
-  // Standard error of every final weight over runs, in the same layout: a weight that matters has
-  // the same sign in every run, while one that does not drifts with the exploration noise, so
-  // mean / standard error shows which weights learning settled (docs/scraping.md).
-  const int run_count = static_cast<int>(r.final_mean.size());
-  Json errors = Json::array();
-  for (int ph = 0; ph < s; ++ph) {
-    Json p;
-    for (int m = 0; m < d; ++m) {
-      Json comps = Json::array();
-      for (int c = 0; c < k; ++c) {
-        const int i = (m * k + c) * s + ph;
-        double var = 0;
-        for (const auto& w : r.final_mean) var += std::pow(w[i] - r.final_mean_over_runs[i], 2);
-        comps.push_back(run_count > 1 ? std::sqrt(var / (run_count - 1) / run_count) : 0.0);
-      }
-      p[m < 3 ? axis[m] : std::to_string(m)] = comps;
-    }
-    errors.push_back(p);
-  }
-  j["final_weights_by_phase_standard_error"] = errors;
+  j["final_weights_by_phase_standard_error"] = by_phase(r.final_standard_error);
   Json runs = Json::array();
   for (const auto& m : r.final_mean) runs.push_back(std::vector<double>(m.data(), m.data() + m.size()));
   j["final_weights_per_run"] = runs;

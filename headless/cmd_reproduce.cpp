@@ -138,16 +138,7 @@ Json learning_json(const std::string& scene, const tasks::Skill& skill, const ta
   j["sets"] = sets;
   j["zero_feedback"] = {{"mean_reward", r.zero_feedback_mean}, {"standard_error", r.zero_feedback_standard_error}};
   j["improvement"] = r.sets.back().mean - r.sets.front().mean;
-  const int k = skill.components(), s = skill.phase_count(), d = static_cast<int>(skill.motion.dims());
-  Json phases = Json::array();
-  for (int ph = 0; ph < s; ++ph) {
-    double magnitude = 0;
-    for (int m = 0; m < d; ++m) {
-      for (int c = 0; c < k; ++c) magnitude += std::abs(r.final_mean_over_runs[(m * k + c) * s + ph]);
-    }
-    phases.push_back(magnitude / (k * d));
-  }
-  j["mean_abs_weight_by_phase"] = phases;
+  j["mean_abs_weight_by_phase"] = tasks::mean_abs_weight_by_phase(skill, r.final_mean_over_runs);
   j["final_weights"] = std::vector<double>(r.final_mean_over_runs.data(), r.final_mean_over_runs.data() + r.final_mean_over_runs.size());
   j["episodes"] = r.episodes_run;
   j["simulated_s"] = r.simulated_s;
@@ -281,17 +272,11 @@ std::string learning_section(const std::vector<LearnedTask>& tasks_done, const t
   s += tasks::markdown_table(header, rows) + "\n";
   // Which phase got the largest weights (thesis: the first on the elevated table, the second on the ramp).
   std::vector<std::vector<std::string>> wrows;
-  const int k = skill.components(), ph = skill.phase_count(), d = static_cast<int>(skill.motion.dims());
+  const int k = skill.components(), ph = skill.phase_count();
   for (const auto& t : tasks_done) {
     std::vector<std::string> row = {t.scene};
-    int best = 0;
-    std::vector<double> mag(static_cast<std::size_t>(ph), 0.0);
-    for (int p = 0; p < ph; ++p) {
-      for (int m = 0; m < d; ++m) {
-        for (int comp = 0; comp < k; ++comp) mag[static_cast<std::size_t>(p)] += std::abs(t.result.final_mean_over_runs[(m * k + comp) * ph + p]) / (k * d);
-      }
-      if (mag[static_cast<std::size_t>(p)] > mag[static_cast<std::size_t>(best)]) best = p;
-    }
+    const std::vector<double> mag = tasks::mean_abs_weight_by_phase(skill, t.result.final_mean_over_runs);
+    const int best = static_cast<int>(std::max_element(mag.begin(), mag.end()) - mag.begin());
     for (int p = 0; p < ph; ++p) row.push_back(fixed(mag[static_cast<std::size_t>(p)], 3));
     row.push_back("phase " + std::to_string(best));
     const bool elevated = t.scene.find("elevated") != std::string::npos;
@@ -309,17 +294,13 @@ std::string learning_section(const std::vector<LearnedTask>& tasks_done, const t
   const char* axis_name[] = {"x", "y", "z"};
   std::vector<std::vector<std::string>> srows;
   for (const auto& t : tasks_done) {
-    const auto& runs = t.result.final_mean;
-    const auto n = static_cast<double>(runs.size());
     int best = -1;
     double best_abs = 0.0, best_se = 0.0;
     int settled = 0;
     for (int i = 0; i < t.result.final_mean_over_runs.size(); ++i) {
       const double mean = t.result.final_mean_over_runs[i];
-      double var = 0.0;
-      for (const auto& w : runs) var += (w[i] - mean) * (w[i] - mean);
-      const double se = n > 1 ? std::sqrt(var / (n - 1) / n) : 0.0;
-      if (n < 2 || std::abs(mean) <= 2.0 * se) continue;
+      const double se = t.result.final_standard_error[i];
+      if (t.result.final_mean.size() < 2 || std::abs(mean) <= 2.0 * se) continue;
       ++settled;
       // The height (z, motion dimension 2) is what a higher or sloping table asks to correct.
       if (i / (ph * k) == 2 && std::abs(mean) > best_abs) {

@@ -127,6 +127,17 @@ LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, co
   mean_and_error(zero_means, result.zero_feedback_mean, result.zero_feedback_standard_error);
   result.final_mean_over_runs = Eigen::VectorXd::Zero(n);
   for (const auto& m : result.final_mean) result.final_mean_over_runs += m / static_cast<double>(o.runs);
+  // A weight that matters ends with the same sign in every run; one without effect drifts with the
+  // exploration noise. Its standard error over runs tells the two apart.
+  result.final_standard_error = Eigen::VectorXd::Zero(n);
+  const auto runs = static_cast<double>(result.final_mean.size());
+  if (runs > 1) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double var = 0.0;
+      for (const auto& m : result.final_mean) var += (m[i] - result.final_mean_over_runs[i]) * (m[i] - result.final_mean_over_runs[i]);
+      result.final_standard_error[i] = std::sqrt(var / (runs - 1) / runs);
+    }
+  }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -52,6 +52,7 @@ struct LearnResult {
   std::vector<SetStats> sets;                    // updates + 1 entries
   std::vector<Eigen::VectorXd> final_mean;       // per run: the learned weights (policy mean)
   Eigen::VectorXd final_mean_over_runs;
+  Eigen::VectorXd final_standard_error;         // per weight, of the runs' final means (0 with one run)
   double zero_feedback_mean = 0.0;               // baseline: the same episodes' seeds, weights 0
   double zero_feedback_standard_error = 0.0;
   long long episodes_run = 0;

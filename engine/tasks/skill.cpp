@@ -56,6 +56,19 @@ Se2 first_image_pose(const Skill& skill, const TactileImage& first, const Se2& t
   return first_image_pose(skill.alignment, skill.localizer.get(), first, truth, skill.reference_pose.theta);
 }
 
+std::vector<double> mean_abs_weight_by_phase(const Skill& skill, const Eigen::VectorXd& theta) {
+  const int k = skill.components(), d = static_cast<int>(skill.motion.dims());
+  std::vector<double> out(static_cast<std::size_t>(skill.phase_count()), 0.0);
+  for (int ph = 0; ph < skill.phase_count(); ++ph) {
+    double magnitude = 0.0;
+    for (int m = 0; m < d; ++m) {
+      for (int c = 0; c < k; ++c) magnitude += std::abs(theta[feedback_index(skill, m, c, ph)]);
+    }
+    out[static_cast<std::size_t>(ph)] = magnitude / (k * d);
+  }
+  return out;
+}
+
 Se2 alignment_motion_for(const Skill& skill, const Se2& estimated) {
   if (skill.alignment == Alignment::kNone) return Se2::identity();
   return alignment_motion(estimated, skill.reference_pose);

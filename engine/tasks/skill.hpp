@@ -84,6 +84,13 @@ struct SkillBuildReport {
 Skill build_skill(const std::vector<io::Recording>& demonstrations, const std::vector<std::string>& names,
                   const SkillBuildOptions& options, SkillBuildReport* report = nullptr);
 
+// Index of a feedback weight in Skill::feedback_theta (the skill file's documented order).
+inline int feedback_index(const Skill& skill, int motion_dim, int component, int phase) {
+  return (motion_dim * skill.components() + component) * skill.phase_count() + phase;
+}
+// Mean magnitude of a phase's weights (over components and motion dimensions), per phase.
+std::vector<double> mean_abs_weight_by_phase(const Skill& skill, const Eigen::VectorXd& theta);
+
 // The motion that carries the object from `estimated` to the skill's reference pose (identity
 // without alignment); warping an image by it aligns the image with the demonstrations.
 Se2 alignment_motion_for(const Skill& skill, const Se2& estimated);
