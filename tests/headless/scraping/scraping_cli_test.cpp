@@ -5,12 +5,13 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "../bad_input/cli_process.hpp"
 
 namespace tactus {
 namespace {
@@ -18,54 +19,35 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::read_all;
 
 fs::path scratch() {
   static const fs::path d = fs::temp_directory_path() / ("tactus_scraping_cli_" + std::to_string(::getpid()));
+  fs::create_directories(d);
   return d;
 }
 
-int run(const std::string& args, std::string* out = nullptr) {
-  fs::create_directories(scratch());
-  const fs::path o = scratch() / ".out";
-  const std::string cmd = "'" + std::string(TACTUS_HEADLESS_BIN) + "' " + args + " > '" + o.string() + "' 2>/dev/null";
-  const int raw = std::system(cmd.c_str());
-  if (out) *out = read_all(o);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
-
-int run_err(const std::string& args, std::string* err) {
-  fs::create_directories(scratch());
-  const fs::path e = scratch() / ".err";
-  const std::string cmd = "'" + std::string(TACTUS_HEADLESS_BIN) + "' " + args + " > /dev/null 2> '" + e.string() + "'";
-  const int raw = std::system(cmd.c_str());
-  *err = read_all(e);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
+test::CliResult run(const std::vector<std::string>& args) { return test::run_headless(args, scratch()); }
 
 // One pipeline run, shared by the checks below (ctest runs each test in its own process, so the
 // checks are one test).
 TEST(ScrapingCli, TeachBuildLearnWritesConsistentFiles) {
   const fs::path demos = scratch() / "demos", skill = scratch() / "skill.json", out = scratch() / "learn";
-  ASSERT_EQ(run("teach --task scrape --demos 3 --seed 5 --out '" + demos.string() + "'"), 0);
+  ASSERT_EQ(run({"teach", "--task", "scrape", "--demos", "3", "--seed", "5", "--out", demos.string()}).status, 0);
   int recordings = 0;
   for (const auto& e : fs::directory_iterator(demos)) recordings += e.path().extension() == ".jsonl";
   EXPECT_EQ(recordings, 3);
 
   // Voting alignment needs a voting model; a stray model option is an error too.
-  std::string err;
-  EXPECT_EQ(run_err("skill build --demos '" + demos.string() + "' --out '" + skill.string() + "' --align voting", &err), 2);
-  EXPECT_NE(err.find("--localization-model"), std::string::npos) << err;
-  EXPECT_EQ(run_err("skill build --demos '" + demos.string() + "' --out '" + skill.string() + "' --localization-model m.json", &err), 2);
-  EXPECT_NE(err.find("--align voting only"), std::string::npos) << err;
+  const auto no_model = run({"skill", "build", "--demos", demos.string(), "--out", skill.string(), "--align", "voting"});
+  EXPECT_EQ(no_model.status, 2);
+  EXPECT_NE(no_model.err.find("--localization-model"), std::string::npos) << no_model.err;
+  const auto stray = run({"skill", "build", "--demos", demos.string(), "--out", skill.string(), "--localization-model", "m.json"});
+  EXPECT_EQ(stray.status, 2);
+  EXPECT_NE(stray.err.find("--align voting only"), std::string::npos) << stray.err;
   EXPECT_FALSE(fs::exists(skill));
 
-  ASSERT_EQ(run("skill build --demos '" + demos.string() + "' --out '" + skill.string() + "'"), 0);
+  ASSERT_EQ(run({"skill", "build", "--demos", demos.string(), "--out", skill.string()}).status, 0);
   const Json s = Json::parse(read_all(skill));
   EXPECT_EQ(s["phases"]["phases"].get<int>(), 3) << "three phases: moving down, scraping, moving back";
   const auto& bounds = s["phase_summary"]["boundaries_normalized"];
@@ -73,10 +55,10 @@ TEST(ScrapingCli, TeachBuildLearnWritesConsistentFiles) {
   // The scraping phase is the long middle one (scripted: 1.6 s down, 3 s along, 1.6 s back).
   EXPECT_GT(bounds[2].get<double>() - bounds[1].get<double>(), bounds[1].get<double>() - bounds[0].get<double>());
 
-  std::string stdout_json;
-  ASSERT_EQ(run("learn --skill '" + skill.string() + "' --scene scrape-elevated --updates 1 --episodes 4 --runs 2 "
-                "--threads 2 --seed 3 --json --out '" + out.string() + "'", &stdout_json), 0);
-  const Json printed = Json::parse(stdout_json);
+  const auto learned_run = run({"learn", "--skill", skill.string(), "--scene", "scrape-elevated", "--updates", "1", "--episodes", "4",
+                                 "--runs", "2", "--threads", "2", "--seed", "3", "--json", "--out", out.string()});
+  ASSERT_EQ(learned_run.status, 0) << learned_run.err;
+  const Json printed = Json::parse(learned_run.out);
   const Json j = Json::parse(read_all(out / "learning_scrape-elevated.json"));
   EXPECT_EQ(printed["tasks"][0], j) << "the saved report is the printed one";
   ASSERT_EQ(j["sets"].size(), 2u);  // before learning, after one update
