@@ -13,6 +13,7 @@
 #include "engine/sensors/tactile_sensor.hpp"
 #include "engine/tasks/demonstration.hpp"
 #include "engine/tasks/learning.hpp"
+#include "engine/tasks/reproduction.hpp"
 #include "engine/tasks/skill.hpp"
 #include "engine/world/world.hpp"
 #include "headless/commands.hpp"
@@ -117,12 +118,9 @@ Figure learning_run(const Options& o) {
   tasks::LearnOptions lo;
   lo.runs = 1;
   lo.threads = o.threads;
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  const double cpu0 = static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  const double cpu0 = tasks::process_cpu_seconds();
   const tasks::LearnResult r = tasks::learn_feedback(skill, scene::load_scene("scrape-elevated"), lo, 1);
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  const double cpu_s = static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec) - cpu0;
+  const double cpu_s = tasks::process_cpu_seconds() - cpu0;
   const double episodes = static_cast<double>(r.episodes_run);
   return {r.wall_s, r.wall_s,
           {{"threads", o.threads},
