@@ -59,8 +59,7 @@ struct Measurement {
 
 // Real-time factor of a scene at its physics rate, optionally with the tactile sensor attached
 // (frames at the scene's sensor rate, 50 Hz by default).
-Figure scene_rtf(const std::string& scene_name, bool tactile, double budget_s) {
-  const auto spec = scene::load_scene(scene_name);
+Figure scene_rtf(const scene::SceneSpec& spec, bool tactile, double budget_s) {
   world::World world(spec, 0);
   std::unique_ptr<sensors::TactileSensor> sensor;
   if (tactile) sensor = std::make_unique<sensors::TactileSensor>(world, spec.tactile);
@@ -72,6 +71,25 @@ Figure scene_rtf(const std::string& scene_name, bool tactile, double budget_s) {
   }
   const double sim_s = static_cast<double>(steps) * world.dt();
   return {sim_s / clock.cpu_s(), sim_s / clock.wall_s(), {{"physics_step_us", 1e6 * clock.cpu_s() / steps}}};
+}
+
+Figure scene_rtf(const std::string& scene_name, bool tactile, double budget_s) {
+  return scene_rtf(scene::load_scene(scene_name), tactile, budget_s);
+}
+
+// The two floors of the scrape figure: the gripper alone (palm and jaws on their slides, nothing
+// in contact), and the held spatula with Bullet's least solver work (one iteration). Together they
+// show where a step's time goes and what no setting of the held scene can go below.
+Figure scrape_without_tool_rtf(double budget_s) {
+  auto spec = scene::load_scene("scrape");
+  spec.objects.clear();
+  return scene_rtf(spec, false, budget_s);
+}
+
+Figure scrape_one_iteration_rtf(double budget_s) {
+  auto spec = scene::load_scene("scrape");
+  spec.physics.solver_iterations = 1;
+  return scene_rtf(spec, false, budget_s);
 }
 
 // One complete frame of both pads (pressure model, column scan ends, electronics) from the state
@@ -140,6 +158,10 @@ std::vector<Measurement> measurements() {
        [](const Options& o) { return scene_rtf("scrape", false, o.budget_s); }},
       {"scrape_tactile_rtf", "x real time", "scrape scene at 1 kHz with 50 Hz tactile frames (target 100)",
        [](const Options& o) { return scene_rtf("scrape", true, o.budget_s); }},
+      {"scrape_gripper_only_rtf", "x real time", "scrape scene without the spatula: the gripper alone, no contacts",
+       [](const Options& o) { return scrape_without_tool_rtf(o.budget_s); }},
+      {"scrape_one_iteration_rtf", "x real time", "scrape scene with 1 solver iteration instead of 10 (a floor, not a setting)",
+       [](const Options& o) { return scrape_one_iteration_rtf(o.budget_s); }},
       {"grasp_physics_rtf", "x real time", "grasp scene at 1 kHz, no tactile sensing",
        [](const Options& o) { return scene_rtf("grasp", false, o.budget_s); }},
       {"tactile_frame_us", "us per frame", "one frame of both 8x8 pads, held spatula (target 100)",
