@@ -8,6 +8,7 @@
 #include "engine/io/skill_json.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "headless/commands.hpp"
+#include "headless/json_util.hpp"
 #include "headless/skill_figures.hpp"
 
 namespace tactus::cli {
@@ -15,16 +16,7 @@ namespace tactus::cli {
 namespace {
 
 Json learn_json(const std::string& scene, const tasks::Skill& skill, const tasks::LearnResult& r) {
-  Json j;
-  j["scene"] = scene;
-  Json sets = Json::array();
-  for (const auto& s : r.sets) {
-    sets.push_back({{"set", s.set}, {"mean_reward", s.mean}, {"standard_error", s.standard_error},
-                    {"run_mean_reward", s.run_mean}, {"failed_episodes", s.failed}, {"kl", s.kl}});
-  }
-  j["sets"] = sets;
-  j["zero_feedback"] = {{"mean_reward", r.zero_feedback_mean}, {"standard_error", r.zero_feedback_standard_error}};
-  j["improvement"] = r.sets.back().mean - r.sets.front().mean;
+  Json j = learning_sets_json(scene, r);
   // Final weights per phase: [phase][motion dim][component], their mean magnitude per phase, and
   // the standard error of every weight over runs in the same layout (docs/scraping.md).
   const int k = skill.components(), d = static_cast<int>(skill.motion.dims());

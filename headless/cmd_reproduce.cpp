@@ -21,6 +21,7 @@
 #include "engine/tasks/skill.hpp"
 #include "engine/tasks/timeseries_experiment.hpp"
 #include "headless/commands.hpp"
+#include "headless/json_util.hpp"
 #include "headless/skill_figures.hpp"
 
 namespace tactus::cli {
@@ -128,16 +129,7 @@ struct LearnedTask {
 };
 
 Json learning_json(const std::string& scene, const tasks::Skill& skill, const tasks::LearnResult& r) {
-  Json j;
-  j["scene"] = scene;
-  Json sets = Json::array();
-  for (const auto& s : r.sets) {
-    sets.push_back({{"set", s.set}, {"mean_reward", s.mean}, {"standard_error", s.standard_error},
-                    {"run_mean_reward", s.run_mean}, {"failed_episodes", s.failed}, {"kl", s.kl}});
-  }
-  j["sets"] = sets;
-  j["zero_feedback"] = {{"mean_reward", r.zero_feedback_mean}, {"standard_error", r.zero_feedback_standard_error}};
-  j["improvement"] = r.sets.back().mean - r.sets.front().mean;
+  Json j = learning_sets_json(scene, r);
   j["mean_abs_weight_by_phase"] = tasks::mean_abs_weight_by_phase(skill, r.final_mean_over_runs);
   j["final_weights"] = std::vector<double>(r.final_mean_over_runs.data(), r.final_mean_over_runs.data() + r.final_mean_over_runs.size());
   j["episodes"] = r.episodes_run;
