@@ -30,6 +30,15 @@ elseif(TACTUS_SANITIZE STREQUAL "thread")
 elseif(NOT TACTUS_SANITIZE STREQUAL "")
   message(FATAL_ERROR "TACTUS_SANITIZE must be '', 'address' or 'thread', got '${TACTUS_SANITIZE}'")
 endif()
+# Sanitizer builds (scripts/ci-sanitize.sh): the CLI layer, the test programs and the corpus replays
+# at -O0 after the build type's flags, the libraries doing the numerical work (algorithms, engine)
+# as configured (-O1): a third less compile time for a gtest file with clang, tests hardly slower.
+option(TACTUS_SANITIZE_O0_FRONT "Sanitizer builds: compile CLI, tests and replays at -O0" OFF)
+function(tactus_sanitize_o0 target)
+  if(TACTUS_SANITIZE_O0_FRONT AND NOT TACTUS_SANITIZE STREQUAL "")
+    set_property(TARGET ${target} APPEND PROPERTY COMPILE_OPTIONS -O0)
+  endif()
+endfunction()
 
 option(TACTUS_BUILD_APP "Build the desktop app and the renderer" ON)
 option(TACTUS_BUILD_TESTS "Build the tests" ON)
@@ -121,6 +130,8 @@ if(TACTUS_BUILD_APP)
 endif()
 add_executable(tactus-headless headless/main.cpp)
 target_link_libraries(tactus-headless PRIVATE tactus_cli tactus_warnings)
+tactus_sanitize_o0(tactus_cli)
+tactus_sanitize_o0(tactus-headless)
 
 # ---------------------------------------------------------------- app/ (desktop studio)
 if(TACTUS_BUILD_APP)
@@ -148,6 +159,7 @@ if(TACTUS_BUILD_TESTS)
   function(tactus_test_program name srcs)
     add_executable(${name} ${srcs})
     target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock tactus_warnings)
+    tactus_sanitize_o0(${name})
     target_compile_definitions(${name} PRIVATE
       TACTUS_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
       TACTUS_HEADLESS_BIN="$<TARGET_FILE:tactus-headless>")
@@ -217,6 +229,12 @@ if(TACTUS_BUILD_TESTS)
       endif()
     endforeach()
   endif()
+  # The threaded parts of learning for the TSan stage (label `threaded`): learn_feedback on a pool of
+  # threads and the studio's background learning, built from app/learning_controller.cpp alone (no
+  # GUI code), so every build has it, with or without the app.
+  tactus_test_program(tactus_tests_threaded_learning
+    "${CMAKE_SOURCE_DIR}/tests/threaded/learning_threads_test.cpp;${CMAKE_SOURCE_DIR}/app/learning_controller.cpp"
+    tactus_engine)
   # Build targets of the sanitizer stages (scripts/ci-sanitize.sh, docs/hardening.md):
   # - tactus_tests_threaded: the programs labelled `threaded` (the TSan stage);
   # - tactus_tests_sanitize: every program except those labelled `long` or `no-asan` (the ASan
@@ -239,6 +257,14 @@ if(TACTUS_BUILD_TESTS)
 endif()
 if(TACTUS_BUILD_TESTS OR TACTUS_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)  # fuzz targets of the loaders (replayed over their corpus as tests)
+  if(NOT TACTUS_BUILD_FUZZ)
+    get_property(fuzz_replays DIRECTORY tests/fuzz PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(t ${fuzz_replays})
+      if(t MATCHES "^fuzz_")
+        tactus_sanitize_o0(${t})
+      endif()
+    endforeach()
+  endif()
 endif()
 
 # ---------------------------------------------------------------- benchmarks

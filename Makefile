@@ -1,14 +1,14 @@
 # Two entry points (see README.md):
 #   make run   install what is missing, build, start the desktop app
-#   make test  install what is missing, build, run the whole test suite (but the `long` soak test);
-#              with SANITIZE=asan|tsan|all also the sanitizer stage(s) of scripts/ci-sanitize.sh.
-#              The default is 0 (none): with the ASan stage CI would take 26-29 min of its 30 and
-#              the stages have not yet been seen clean end to end (docs/hardening.md).
+#   make test  install what is missing, build, run the whole test suite (but the `long` soak test),
+#              then the sanitizer stages of scripts/ci-sanitize.sh: ASan + UBSan (build/san-asan)
+#              and TSan (build/san-tsan). SANITIZE=asan|tsan runs one of them, SANITIZE=0 none
+#              (docs/hardening.md has what each stage covers and costs).
 BUILD_DIR ?= build/release
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
-SANITIZE ?= 0
+SANITIZE ?= all
 FUZZ_SECONDS ?= 60
 
 .PHONY: run test test-sanitize fuzz setup configure build bench clean
@@ -33,10 +33,10 @@ ifneq ($(SANITIZE),0)
 	@$(MAKE) --no-print-directory test-sanitize
 endif
 
-# ASan+UBSan build of the test programs (build/asan) and/or TSan build of the threaded ones (build/tsan);
-# `make test-sanitize` alone runs the ASan stage, SANITIZE=tsan|all chooses.
+# The sanitizer stages alone (no release suite): clang ASan+UBSan build of the test programs
+# (build/san-asan) and/or TSan build of the threaded ones (build/san-tsan); SANITIZE=asan|tsan|all.
 test-sanitize: setup
-	JOBS=$(JOBS) ./scripts/ci-sanitize.sh $(if $(filter 1,$(SANITIZE)),all,$(if $(filter 0,$(SANITIZE)),asan,$(SANITIZE)))
+	JOBS=$(JOBS) ./scripts/ci-sanitize.sh $(if $(filter 0 1,$(SANITIZE)),all,$(SANITIZE))
 
 # libFuzzer run of every loader target, FUZZ_SECONDS each (clang; build/fuzz).
 fuzz:

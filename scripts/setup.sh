@@ -12,13 +12,11 @@ packages=(
   nlohmann-json3-dev libtomlplusplus-dev
   googletest libgtest-dev libbenchmark-dev
   xvfb xauth xdotool
+  # The sanitizer stages of `make test` (scripts/ci-sanitize.sh) and `make fuzz`: clang, its
+  # sanitizer and libFuzzer runtimes, llvm-symbolizer (file:line in the reports).
+  clang libclang-rt-14-dev llvm-14
 )
-
-# `scripts/setup.sh fuzz` (scripts/fuzz.sh, `make fuzz`): clang and its libFuzzer runtime as well;
-# `make test` never needs them.
-if [ "${1:-}" = "fuzz" ]; then
-  packages+=(clang libclang-rt-14-dev)
-fi
+# (`scripts/setup.sh fuzz`, as scripts/fuzz.sh calls it, installs the same list.)
 
 missing=()
 for p in "${packages[@]}"; do
