@@ -56,8 +56,10 @@ for t in "${targets[@]}"; do
     -rss_limit_mb="$FUZZ_RSS_MB" -max_len="$FUZZ_MAX_LEN" -artifact_prefix="$art/" -print_final_stats=1 >"$log" 2>&1
   rc=$?
   set -e
-  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
-  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*')
+  # (|| true: a target that fails on a seed input prints no coverage line, and under pipefail the
+  # empty grep would end the whole run instead of recording the finding)
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || true)
   line="$t: exit $rc, ${runs:-?} runs, coverage ${cov:-?} edges, corpus $(ls "$work" | wc -l) files"
   if [ $rc -ne 0 ]; then
     failed+=("$t")

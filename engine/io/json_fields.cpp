@@ -106,7 +106,8 @@ Json matrix_json(const Eigen::MatrixXd& m) {
 Json parse(const std::string& text, const std::string& source) {
   try {
     return Json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error for bad syntax, out_of_range (406) for a number beyond double ("1e400").
     throw InputError(source + ": not valid JSON: " + e.what());
   }
 }

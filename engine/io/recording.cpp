@@ -152,7 +152,7 @@ Recording parse_recording(const std::string& text, const std::string& source) {
     Json j;
     try {
       j = Json::parse(line);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for a number beyond double
       if (!complete && have_header) {  // cut off by a kill while writing: keep what came before
         rec.truncated = true;
         break;
