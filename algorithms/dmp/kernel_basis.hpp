@@ -40,7 +40,9 @@ class KernelBasis {
   ActiveKernels normalized_activations(double z, Eigen::Ref<Eigen::VectorXd> out) const;
 
   friend bool operator==(const KernelBasis& a, const KernelBasis& b) {
-    return a.centres_ == b.centres_ && a.widths_ == b.widths_;
+    // Sizes first: Eigen's == requires equal sizes (it reads past the shorter vector otherwise).
+    return a.centres_.size() == b.centres_.size() && a.widths_.size() == b.widths_.size() &&
+           a.centres_ == b.centres_ && a.widths_ == b.widths_;
   }
 
  private:
