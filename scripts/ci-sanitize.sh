@@ -18,10 +18,11 @@
 #        ASAN_CTEST_ARGS / TSAN_CTEST_ARGS (replace the default selection), CTEST_TIMEOUT (900 s)
 #
 # Compiler: clang (scripts/setup.sh installs it): 15 to 25 % less CPU per file than gcc here.
-# The libraries at -O1, the CLI, test programs and replays at -O0 (TACTUS_SANITIZE_O0_FRONT: a
-# third less compile time per test file), line tables only (-gline-tables-only; -g1 with gcc) for
-# file:line in the reports. No unity build: it saved little on the algorithms library and breaks on
-# any two file-local names that happen to be equal (docs/hardening.md "Cost" has the figures).
+# -O1 with line tables only (-gline-tables-only; -g1 with gcc) for file:line in the reports. Not
+# -O0 for the test programs, although a third cheaper to compile: their out-of-line Eigen
+# instantiations win at link time over the libraries' -O1 ones and made Eigen-heavy tests 50 times
+# slower. No unity build: it saved little on the algorithms library and breaks on any two file-local
+# names that happen to be equal (docs/hardening.md "Cost" has the figures).
 #
 # A test program joins a label with a line "// tactus-test-labels: threaded" (or slow, long,
 # no-asan) in one of its sources; everything else is picked up as it is added.
@@ -64,7 +65,7 @@ case "$("$SAN_CXX" --version 2>/dev/null | head -n1)" in
 esac
 common=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_COMPILER=$SAN_CC" "-DCMAKE_CXX_COMPILER=$SAN_CXX"
         "-DCMAKE_CXX_FLAGS_DEBUG=$dbg" "-DCMAKE_C_FLAGS_DEBUG=$dbg"
-        -DTACTUS_BUILD_APP=OFF -DTACTUS_BUILD_BENCH=OFF -DTACTUS_BUILD_TESTS=ON -DTACTUS_SANITIZE_O0_FRONT=ON)
+        -DTACTUS_BUILD_APP=OFF -DTACTUS_BUILD_BENCH=OFF -DTACTUS_BUILD_TESTS=ON)
 
 # Reports abort the test (UBSan is also built with -fno-sanitize-recover); the CLI processes the
 # tests start inherit the same options.
