@@ -13,7 +13,18 @@ namespace {
 
 // The similarity matrix is ~10^9 exponentials for a few hundred frames, so the inner loops are
 // compiled for several vector widths and the best one is picked when the program loads.
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && defined(__ELF__)
+// Not under ThreadSanitizer: the loader runs the clones' ifunc resolver before the TSan runtime is
+// initialized, and the instrumented resolver crashes every program at startup (all widths give
+// the same bits, so that build runs the default one).
+#if defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define TACTUS_TSAN_BUILD 1
+#endif
+#endif
+#if defined(__SANITIZE_THREAD__)
+#define TACTUS_TSAN_BUILD 1
+#endif
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && defined(__ELF__) && !defined(TACTUS_TSAN_BUILD)
 #define TACTUS_SIMD_CLONES \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
