@@ -90,7 +90,12 @@ TEST(ThreadedLearning, StudioStopsAfterTheEpisodesInFlight) {
   L.settings.threads = 2;
   L.settings.initial_sigma = 0.3;
   ASSERT_TRUE(L.start());
-  wait_until([&] { return L.episodes_done() >= 2; });  // the first set is in the history
+  // The first set is in the history (or the job ended, which the checks below then report).
+  wait_until([&] {
+    L.poll();
+    return L.episodes_done() >= 2 || L.state() != app::LearningState::kRunning;
+  });
+  ASSERT_EQ(L.state(), app::LearningState::kRunning) << L.error();
   L.stop();
   wait_until([&] {
     L.poll();
