@@ -13,6 +13,16 @@ namespace tactus::world {
 
 namespace {
 
+// Torsional friction of the pads: a pinched tool resists turning about the contact normal (the
+// closing axis) like a pressed foam patch of about 1 cm radius, torque <= 0.01 m x friction x
+// normal force per contact point. Without it Bullet's few contact points of a round handle (the
+// screwdriver's cone) carry no torque about the normal once they bunch together: in the soak test
+// the screwdriver, held by its handle, swung 84 degrees about the closing axis within 0.5 s during
+// a slow drag with nothing touching it (t = 1195.5 s, grasp scene). Bullet applies spinning
+// friction only where the rolling friction is non-zero, hence the tiny rolling friction (0.1 mm).
+constexpr double kPadSpinningFrictionM = 0.01;
+constexpr double kPadRollingFrictionM = 1e-4;
+
 scene::ObjectPart box_part(const Eigen::Vector3d& size, const Eigen::Vector3d& center, double mass,
                            const Eigen::Vector3f& color) {
   scene::ObjectPart p;
@@ -92,6 +102,8 @@ Gripper::Gripper(btDiscreteDynamicsWorld& dynamics, std::vector<std::unique_ptr<
   }
   for (SimBody* j : jaws_) {
     j->body->setContactStiffnessAndDamping(params_.foam_stiffness_n_per_m, params_.foam_damping_ns_per_m);
+    j->body->setSpinningFriction(kPadSpinningFrictionM);
+    j->body->setRollingFriction(kPadRollingFrictionM);
   }
 
   const double reach = params_.foam_thickness_m;  // pads pressed together compress both foams
