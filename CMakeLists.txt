@@ -18,8 +18,14 @@ endif()
 # TACTUS_SANITIZE: empty, "address" (ASan + UBSan) or "thread" (TSan).
 # Test programs the ASan build leaves out (label no-asan there) to keep CI within its time limit;
 # their modules are covered under ASan by other programs (docs/hardening.md has which).
-set(TACTUS_ASAN_SKIP "tactus_tests_algorithms_localization;tactus_tests_engine_grasp_dataset;tactus_tests_engine_plot_png;tactus_tests_cli_dmp_reps;tactus_tests_cli_reproduce"
+set(TACTUS_ASAN_SKIP "tactus_tests_algorithms_localization;tactus_tests_algorithms_tactile;tactus_tests_engine_grasp_dataset;tactus_tests_engine_plot_png;tactus_tests_cli_dmp_reps;tactus_tests_cli_reproduce"
     CACHE STRING "Test programs not built or run in the ASan stage")
+# Sanitizer builds: programs whose work runs in another process (the CLI tests run tactus-headless)
+# or on tiny inputs (the corpus replays) are compiled at -O0, 3 to 8 times cheaper than -O1 per
+# file. Not the in-process test programs: their -O0 copies of Eigen's out-of-line templates would
+# be the ones the linker keeps, and the libraries would run them.
+set(TACTUS_SANITIZE_O0_REGEX "^(tactus_tests_cli_(bad_input|foundation|localize|scraping)|fuzz_[a-z_]+)$"
+    CACHE STRING "Targets compiled at -O0 in sanitizer builds (regular expression)")
 set(TACTUS_SANITIZE "" CACHE STRING "Sanitizer build: '', 'address' or 'thread'")
 if(TACTUS_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -245,6 +251,19 @@ if(TACTUS_BUILD_TESTS)
 endif()
 if(TACTUS_BUILD_TESTS OR TACTUS_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)  # fuzz targets of the loaders (replayed over their corpus as tests)
+endif()
+if(NOT TACTUS_SANITIZE STREQUAL "" AND NOT TACTUS_BUILD_FUZZ AND TACTUS_SANITIZE_O0_REGEX)
+  get_property(root_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+  set(fuzz_dir_targets "")
+  if(TACTUS_BUILD_TESTS)
+    get_property(fuzz_dir_targets DIRECTORY tests/fuzz PROPERTY BUILDSYSTEM_TARGETS)
+  endif()
+  foreach(t ${root_targets} ${fuzz_dir_targets})
+    get_target_property(type ${t} TYPE)
+    if(type STREQUAL "EXECUTABLE" AND t MATCHES "${TACTUS_SANITIZE_O0_REGEX}")
+      set_property(TARGET ${t} APPEND PROPERTY COMPILE_OPTIONS -O0)
+    endif()
+  endforeach()
 endif()
 
 # ---------------------------------------------------------------- benchmarks

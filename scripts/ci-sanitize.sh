@@ -18,8 +18,9 @@
 #        ASAN_CTEST_ARGS / TSAN_CTEST_ARGS (replace the default selection), CTEST_TIMEOUT (900 s)
 #
 # Compiler: clang (scripts/setup.sh installs it): 15 to 25 % less CPU per file than gcc here.
-# -O1 with line tables only (-gline-tables-only; -g1 with gcc) for file:line in the reports. Not
-# -O0 for the test programs, although a third cheaper to compile: their out-of-line Eigen
+# -O1 with line tables only (-gline-tables-only; -g1 with gcc) for file:line in the reports; -O0
+# only for the CLI test programs and the corpus replays (CMake TACTUS_SANITIZE_O0_REGEX). Not -O0
+# for the in-process test programs, although cheaper to compile: their out-of-line Eigen
 # instantiations win at link time over the libraries' -O1 ones and made Eigen-heavy tests 50 times
 # slower. No unity build: it saved little on the algorithms library and breaks on any two file-local
 # names that happen to be equal (docs/hardening.md "Cost" has the figures).
