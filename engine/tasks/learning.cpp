@@ -8,6 +8,7 @@
 #include "algorithms/common/error.hpp"
 #include "algorithms/common/rng.hpp"
 #include "algorithms/learning/reps.hpp"
+#include "engine/io/csv.hpp"
 
 namespace tactus::tasks {
 
@@ -73,6 +74,26 @@ void mean_and_error(const std::vector<double>& v, double& mean, double& se) {
   se = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size())) : 0.0;
 }
 
+// A set without one successful episode leaves REPS nothing to rank. That follows from what the
+// user chose (skill, scene, exploration), so it is reported as such, with what to change.
+Eigen::VectorXd set_rewards(const std::vector<EpisodeResult>& results, const std::string& which,
+                            const std::string& advice) {
+  try {
+    return rewards_for_update(results);
+  } catch (const std::runtime_error& e) {
+    throw InputError("learn: " + which + ": " + e.what() + "; " + advice);
+  }
+}
+
+std::string exploration_advice(const LearnOptions& o) {
+  return "with exploration sigma " + io::format_number(o.initial_sigma) +
+         " no episode of this skill in this scene ends well: try a smaller --sigma, or a skill built from more or "
+         "gentler demonstrations";
+}
+
+const char* const kBaselineAdvice =
+    "the skill fails in this scene even without feedback: build it from more or gentler demonstrations";
+
 }  // namespace
 
 LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, const LearnOptions& o, std::uint64_t seed,
@@ -95,15 +116,12 @@ LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, co
       for (int e = 0; e < o.episodes; ++e) seeds.push_back(episode_seed(seed, run, set, e));
       const auto results = run_episodes(runner, thetas, seeds, o.threads, o.cancel);
       SetStats& stats = result.sets[static_cast<std::size_t>(set)];
-      double sum = 0;
       for (const auto& r : results) {
-        sum += r.status == EpisodeStatus::kOk ? r.reward : 0.0;
         stats.failed += r.status == EpisodeStatus::kOk ? 0 : 1;
         result.simulated_s += r.simulated_s;
       }
-      const Eigen::VectorXd rewards = rewards_for_update(results);
+      const Eigen::VectorXd rewards = set_rewards(results, "run " + std::to_string(run + 1) + ", set " + std::to_string(set), exploration_advice(o));
       stats.run_mean.push_back(rewards.mean());
-      (void)sum;
       result.episodes_run += o.episodes;
       if (set < o.updates) {
         learning::RepsOptions ro;
@@ -120,7 +138,7 @@ LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, co
     std::vector<std::uint64_t> seeds;
     for (int e = 0; e < o.episodes; ++e) seeds.push_back(episode_seed(seed, run, 0, e));
     const auto zero = run_episodes(runner, Eigen::MatrixXd::Zero(o.episodes, n), seeds, o.threads, o.cancel);
-    zero_means.push_back(rewards_for_update(zero).mean());
+    zero_means.push_back(set_rewards(zero, "run " + std::to_string(run + 1) + ", zero-feedback baseline", kBaselineAdvice).mean());
     result.episodes_run += o.episodes;
   }
   for (auto& s : result.sets) mean_and_error(s.run_mean, s.mean, s.standard_error);

@@ -192,6 +192,25 @@ TEST_F(Scraping, VotingAlignmentLocalizesEachFirstImageAndTravelsWithTheSkill) {
   EXPECT_GT(r.reward, -3.0);  // the same bound as the true-pose skill's reproduction
 }
 
+TEST_F(Scraping, ASetInWhichEveryEpisodeLosesTheToolIsAnInputErrorSayingWhatToChange) {
+  tasks::LearnOptions o;
+  o.updates = 1;
+  o.episodes = 2;
+  o.runs = 1;
+  o.threads = 1;
+  o.initial_sigma = 100.0;  // feedback weights this large throw the spatula out of the grip
+  try {
+    (void)tasks::learn_feedback(*skill_, scene::load_scene("scrape-ramp"), o, 3);
+    ADD_FAILURE() << "learning with every episode failing gave a result";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("run 1, set 0"), std::string::npos) << m;
+    EXPECT_NE(m.find("every episode of the set failed"), std::string::npos) << m;
+    EXPECT_NE(m.find("sigma 100"), std::string::npos) << m;
+    EXPECT_NE(m.find("--sigma"), std::string::npos) << m;
+  }
+}
+
 TEST_F(Scraping, EpisodeRejectsBadInput) {
   const tasks::EpisodeRunner runner(*skill_, scene::load_scene("scrape"));
   EXPECT_THROW((void)runner.run(Eigen::VectorXd::Zero(5), 1), InputError);  // 18 weights expected
