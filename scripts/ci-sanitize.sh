@@ -44,6 +44,9 @@ ASAN_EXCLUDE=(
   'Scraping\.LearningBeatsZeroFeedbackOnTheElevatedTable'  # learning: ThreadedLearning.*, ScrapingCli
   'Scraping\.LearningGivesTheSameBytesOnOneOrTwoThreads'   # ThreadedLearning.EpisodesOnTwoThreads...
   'Scraping\.VotingAlignmentLocalizesEachFirstImage'       # voting: tests/headless/localize, localization replay
+  # Each reruns the InHandActions fixture (eight actions on two threads; 25 to 224 s a test under
+  # ASan at load 8); SameSeedSameBytesOnOneThread keeps the fixture, TimeSeriesDtw.* the DTW code.
+  'InHandActions\.(HandleSlidesThroughTheGrip|SlowerActionsHaveLongerSeries|DrawsAreSeededAndSided|NamesAndBadNames|TimeSeriesSimilaritySeparates)'
 )
 # Under TSan: the InHandActions fixture (eight actions recorded on two threads) runs again for every
 # test of the suite; SameSeedSameBytesOnOneThread keeps it (and compares with one thread).
