@@ -44,6 +44,10 @@ ASAN_EXCLUDE=(
   'Scraping\.LearningBeatsZeroFeedbackOnTheElevatedTable'  # learning: ThreadedLearning.*, ScrapingCli
   'Scraping\.LearningGivesTheSameBytesOnOneOrTwoThreads'   # ThreadedLearning.EpisodesOnTwoThreads...
   'Scraping\.VotingAlignmentLocalizesEachFirstImage'       # voting: tests/headless/localize, localization replay
+  # Each rebuilds the Scraping fixture (4 demonstrations and a skill; about 200 s under ASan at
+  # load 9) for a check faster tests make: the skill replay and ScrapingCli (file round trip),
+  # FailedEpisodes.* (a set without success), ZeroFeedbackOnThePlainTable (the episode runner).
+  'Scraping\.(SkillFileRoundTrips|ASetInWhichEveryEpisodeLosesTheTool|EpisodeRejectsBadInput)'
   # Each reruns the InHandActions fixture (eight actions on two threads; 25 to 224 s a test under
   # ASan at load 8); SameSeedSameBytesOnOneThread keeps the fixture, TimeSeriesDtw.* the DTW code.
   'InHandActions\.(HandleSlidesThroughTheGrip|SlowerActionsHaveLongerSeries|DrawsAreSeededAndSided|NamesAndBadNames|TimeSeriesSimilaritySeparates)'
