@@ -22,7 +22,7 @@ Command teach_command() {
        {"--seed", "N", "seed of every random choice (default 0)"},
        {"--json", "", "print one JSON object"}}};
   return {spec, [](const Args& args) {
-            args.choice("--task", {"scrape"});
+            (void)args.choice("--task", {"scrape"});  // the only task so far: checked, not used
             const int n = static_cast<int>(args.integer("--demos", 1, 100));
             const std::filesystem::path dir = args.text("--out");
             const auto scene = scene::load_scene(args.text_or("--scene", "scrape"));
