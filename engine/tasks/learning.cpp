@@ -120,7 +120,8 @@ LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, co
         stats.failed += r.status == EpisodeStatus::kOk ? 0 : 1;
         result.simulated_s += r.simulated_s;
       }
-      const Eigen::VectorXd rewards = set_rewards(results, "run " + std::to_string(run + 1) + ", set " + std::to_string(set), exploration_advice(o));
+      const std::string which = "run " + std::to_string(run + 1) + ", set " + std::to_string(set);
+      const Eigen::VectorXd rewards = set_rewards(results, which, exploration_advice(o));
       stats.run_mean.push_back(rewards.mean());
       result.episodes_run += o.episodes;
       if (set < o.updates) {
@@ -138,7 +139,8 @@ LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, co
     std::vector<std::uint64_t> seeds;
     for (int e = 0; e < o.episodes; ++e) seeds.push_back(episode_seed(seed, run, 0, e));
     const auto zero = run_episodes(runner, Eigen::MatrixXd::Zero(o.episodes, n), seeds, o.threads, o.cancel);
-    zero_means.push_back(set_rewards(zero, "run " + std::to_string(run + 1) + ", zero-feedback baseline", kBaselineAdvice).mean());
+    const std::string which = "run " + std::to_string(run + 1) + ", zero-feedback baseline";
+    zero_means.push_back(set_rewards(zero, which, kBaselineAdvice).mean());
     result.episodes_run += o.episodes;
   }
   for (auto& s : result.sets) mean_and_error(s.run_mean, s.mean, s.standard_error);

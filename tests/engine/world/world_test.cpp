@@ -35,8 +35,9 @@ TEST(World, SameSeedGivesIdenticalStateAfterFiveSeconds) {
 TEST(World, DifferentSeedMovesTheJitteredObject) {
   const auto spec = jittered_scene();
   world::World a(spec, 1), b(spec, 2);
-  const auto pa = a.find("screwdriver")->frame_pose().translation();
-  const auto pb = b.find("screwdriver")->frame_pose().translation();
+  // Copies: translation() of the returned pose is a view into a temporary.
+  const Eigen::Vector3d pa = a.find("screwdriver")->frame_pose().translation();
+  const Eigen::Vector3d pb = b.find("screwdriver")->frame_pose().translation();
   EXPECT_GT((pa - pb).norm(), 1e-4);
   // The held spatula has no jitter: its grip is the same whatever the seed (to rounding: Bullet
   // batches the islands into one solve, so the other object's contacts change the summation order).
