@@ -43,6 +43,18 @@ tasks::LearnOptions small_learning(int threads) {
   return o;
 }
 
+// The studio's learning panel set to small_learning()'s episodes and exploration, on two threads.
+void set_up_small_learning(app::LearningController& L, int updates, int runs) {
+  const tasks::LearnOptions o = small_learning(2);
+  L.set_skill(corpus_skill(), "corpus");
+  L.settings.scene = "scrape-ramp";
+  L.settings.updates = updates;
+  L.settings.episodes = o.episodes;
+  L.settings.runs = runs;
+  L.settings.threads = o.threads;
+  L.settings.initial_sigma = o.initial_sigma;
+}
+
 TEST(ThreadedLearning, EpisodesOnTwoThreadsGiveTheSerialResult) {
   const auto skill = corpus_skill();
   const auto scene = scene::load_scene("scrape-ramp");
@@ -56,13 +68,7 @@ TEST(ThreadedLearning, EpisodesOnTwoThreadsGiveTheSerialResult) {
 
 TEST(ThreadedLearning, StudioBackgroundLearningWhileTheUiPolls) {
   app::LearningController L;
-  L.set_skill(corpus_skill(), "corpus");
-  L.settings.scene = "scrape-ramp";
-  L.settings.updates = 1;
-  L.settings.episodes = 2;
-  L.settings.runs = 1;
-  L.settings.threads = 2;
-  L.settings.initial_sigma = 0.3;
+  set_up_small_learning(L, 1, 1);
   L.settings.seed = 7;
   ASSERT_TRUE(L.start());
   // What the learning panel reads every frame while the job runs.
@@ -82,13 +88,7 @@ TEST(ThreadedLearning, StudioBackgroundLearningWhileTheUiPolls) {
 
 TEST(ThreadedLearning, StudioStopsAfterTheEpisodesInFlight) {
   app::LearningController L;
-  L.set_skill(corpus_skill(), "corpus");
-  L.settings.scene = "scrape-ramp";
-  L.settings.updates = 20;
-  L.settings.episodes = 2;
-  L.settings.runs = 2;
-  L.settings.threads = 2;
-  L.settings.initial_sigma = 0.3;
+  set_up_small_learning(L, 20, 2);
   ASSERT_TRUE(L.start());
   // The first set is in the history (or the job ended, which the checks below then report).
   wait_until([&] {
