@@ -5,6 +5,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere: the Python module (python/) links the same static
+# libraries into a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -106,7 +109,9 @@ add_library(tactus_engine STATIC ${ENGINE_SOURCES})
 target_link_libraries(tactus_engine
   PUBLIC tactus_algorithms PkgConfig::BULLET nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE PkgConfig::TOMLPP tactus_warnings)
-target_compile_definitions(tactus_engine PUBLIC TACTUS_DEFAULT_ASSETS_DIR="${TACTUS_ASSETS_DIR}")
+# The checkout's absolute path reaches one file only, so two checkouts share ccache's objects.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/engine/scene/assets.cpp PROPERTIES
+  COMPILE_DEFINITIONS TACTUS_DEFAULT_ASSETS_DIR="${TACTUS_ASSETS_DIR}")
 
 # ---------------------------------------------------------------- engine/render (the only OpenGL code)
 if(TACTUS_BUILD_APP)
