@@ -10,7 +10,7 @@ packages=(
   libimgui-dev libstb-dev libglfw3-dev libgl-dev libopengl-dev libegl-dev
   libgl1-mesa-dri libegl-mesa0 libglx-mesa0
   nlohmann-json3-dev libtomlplusplus-dev
-  googletest libgtest-dev libbenchmark-dev
+  googletest libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool
   # The sanitizer stages of `make test` (scripts/ci-sanitize.sh) and `make fuzz`: clang, its
   # sanitizer and libFuzzer runtimes, llvm-symbolizer (file:line in the reports).
