@@ -43,6 +43,7 @@ endif()
 option(TACTUS_BUILD_APP "Build the desktop app and the renderer" ON)
 option(TACTUS_BUILD_TESTS "Build the tests" ON)
 option(TACTUS_BUILD_BENCH "Build the benchmarks" ON)
+option(TACTUS_BUILD_PYTHON "Build the Python package tactus (python/, needs .venv from scripts/setup.sh)" ON)
 # libFuzzer targets of the file loaders (tests/fuzz, scripts/fuzz.sh): clang only; every library is
 # built with coverage instrumentation. Without it, tests/fuzz still builds replay programs that run
 # each target over its seed corpus as an ordinary test (label `fuzz`).
@@ -269,6 +270,11 @@ if(NOT TACTUS_SANITIZE STREQUAL "" AND NOT TACTUS_BUILD_FUZZ AND TACTUS_SANITIZE
       set_property(TARGET ${t} APPEND PROPERTY COMPILE_OPTIONS -O0)
     endif()
   endforeach()
+endif()
+
+# ---------------------------------------------------------------- python/ (import tactus)
+if(TACTUS_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # ---------------------------------------------------------------- benchmarks

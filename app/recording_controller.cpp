@@ -8,7 +8,7 @@
 #include "algorithms/common/error.hpp"
 #include "engine/io/skill_json.hpp"
 #include "engine/tasks/demonstration.hpp"
-#include "headless/skill_figures.hpp"
+#include "engine/report/skill_figures.hpp"
 
 namespace tactus::app {
 
@@ -269,8 +269,8 @@ SkillBuildOutcome build_and_save_skill(const std::vector<std::filesystem::path>&
   io::save_skill(out, *skill);
   if (figures) {
     const auto base = (out.parent_path() / out.stem()).string();
-    cli::write_component_figure(base + "_fig3_1.png", *skill, report);
-    cli::write_phase_figure(base + "_fig3_2.png", *skill, report);
+    report::write_component_figure(base + "_fig3_1.png", *skill, report);
+    report::write_phase_figure(base + "_fig3_2.png", *skill, report);
   }
   if (progress != nullptr) progress->set(1.0, "done");
   SkillBuildOutcome o;

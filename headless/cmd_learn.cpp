@@ -9,7 +9,7 @@
 #include "engine/scene/scene_spec.hpp"
 #include "headless/commands.hpp"
 #include "headless/json_util.hpp"
-#include "headless/skill_figures.hpp"
+#include "engine/report/skill_figures.hpp"
 
 namespace tactus::cli {
 
@@ -94,7 +94,7 @@ Command learn_command() {
             }
             std::vector<std::string> scenes = args.texts("--scene");
             if (scenes.empty()) throw InputError("tactus-headless learn: missing required option --scene NAME|PATH");
-            std::vector<LearningCurve> curves;
+            std::vector<report::LearningCurve> curves;
             Json results = Json::array();
             for (const auto& name : scenes) {
               const auto scene = scene::load_scene(name);
@@ -134,7 +134,7 @@ Command learn_command() {
             j["tasks"] = results;
             if (!out.empty()) {
               const auto fig = (std::filesystem::path(out) / "fig4_4.png").string();
-              write_reward_figure(fig, curves);
+              report::write_reward_figure(fig, curves);
               j["figure"] = fig;
             }
             print_result(j, args.has("--json"));

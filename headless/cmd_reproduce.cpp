@@ -22,7 +22,7 @@
 #include "engine/tasks/timeseries_experiment.hpp"
 #include "headless/commands.hpp"
 #include "headless/json_util.hpp"
-#include "headless/skill_figures.hpp"
+#include "engine/report/skill_figures.hpp"
 
 namespace tactus::cli {
 
@@ -405,8 +405,8 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
   tasks::SkillBuildReport build_report;
   const tasks::Skill skill = tasks::build_skill(demos, names, so, &build_report);
   io::save_skill(skill_dir / "skill.json", skill);
-  write_component_figure(skill_dir / "fig3_1.png", skill, build_report);
-  write_phase_figure(skill_dir / "fig3_2.png", skill, build_report);
+  report::write_component_figure(skill_dir / "fig3_1.png", skill, build_report);
+  report::write_phase_figure(skill_dir / "fig3_2.png", skill, build_report);
   {
     Json sj;
     sj["demonstrations"] = c.demos;
@@ -427,7 +427,7 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
                           " episodes, plus baselines)");
   const fs::path learn_dir = make_dir(dir / "learning", "--out");
   std::vector<LearnedTask> learned;
-  std::vector<LearningCurve> curves;
+  std::vector<report::LearningCurve> curves;
   Json lj = Json::array();
   for (std::size_t t = 0; t < c.learn_scenes.size(); ++t) {
     const auto scene = scene::load_scene(c.learn_scenes[t]);
@@ -456,7 +456,7 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
     curves.push_back({scene.name, r});
     learned.push_back({scene.name, std::move(r)});
   }
-  write_reward_figure(learn_dir / "fig4_4.png", curves);
+  report::write_reward_figure(learn_dir / "fig4_4.png", curves);
   results["learning"] = {{"updates", c.learn.updates}, {"episodes", c.learn.episodes}, {"runs", c.learn.runs},
                          {"initial_sigma", c.learn.initial_sigma}, {"epsilon", c.learn.epsilon}, {"tasks", lj}};
   out.parts.push_back(clock4.stop());

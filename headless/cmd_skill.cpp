@@ -8,7 +8,7 @@
 #include "engine/io/recording.hpp"
 #include "engine/io/skill_json.hpp"
 #include "headless/commands.hpp"
-#include "headless/skill_figures.hpp"
+#include "engine/report/skill_figures.hpp"
 
 namespace tactus::cli {
 
@@ -96,8 +96,8 @@ Command skill_build_command() {
             if (!args.has("--no-figures")) {
               const auto base = out.parent_path() / out.stem();
               const auto f31 = base.string() + "_fig3_1.png", f32 = base.string() + "_fig3_2.png";
-              write_component_figure(f31, skill, report);
-              write_phase_figure(f32, skill, report);
+              report::write_component_figure(f31, skill, report);
+              report::write_phase_figure(f32, skill, report);
               j["figures"] = {f31, f32};
             }
             print_result(j, args.has("--json"));

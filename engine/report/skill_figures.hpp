@@ -9,7 +9,7 @@
 #include "engine/tasks/learning.hpp"
 #include "engine/tasks/skill.hpp"
 
-namespace tactus::cli {
+namespace tactus::report {
 
 void write_component_figure(const std::filesystem::path& path, const tasks::Skill& skill,
                             const tasks::SkillBuildReport& report);
@@ -21,4 +21,4 @@ struct LearningCurve {
 };
 void write_reward_figure(const std::filesystem::path& path, const std::vector<LearningCurve>& curves);
 
-}  // namespace tactus::cli
+}  // namespace tactus::report

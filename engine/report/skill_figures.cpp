@@ -1,8 +1,8 @@
-#include "headless/skill_figures.hpp"
+#include "engine/report/skill_figures.hpp"
 
 #include "engine/io/plot_png.hpp"
 
-namespace tactus::cli {
+namespace tactus::report {
 
 void write_component_figure(const std::filesystem::path& path, const tasks::Skill& skill,
                             const tasks::SkillBuildReport& report) {
@@ -91,4 +91,4 @@ void write_reward_figure(const std::filesystem::path& path, const std::vector<Le
   fig.save(path);
 }
 
-}  // namespace tactus::cli
+}  // namespace tactus::report
