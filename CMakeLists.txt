@@ -273,7 +273,8 @@ if(NOT TACTUS_SANITIZE STREQUAL "" AND NOT TACTUS_BUILD_FUZZ AND TACTUS_SANITIZE
 endif()
 
 # ---------------------------------------------------------------- python/ (import tactus)
-if(TACTUS_BUILD_PYTHON)
+# Not in sanitizer or fuzz builds: an instrumented extension needs its runtime preloaded into Python.
+if(TACTUS_BUILD_PYTHON AND TACTUS_SANITIZE STREQUAL "" AND NOT TACTUS_BUILD_FUZZ)
   add_subdirectory(python)
 endif()
 

@@ -110,6 +110,28 @@ Figure tactile_frame_us(double budget_s) {
   return {1e6 * clock.cpu_s() / frames, 1e6 * clock.wall_s() / frames, {{"pressed_cells", pressed_cells}}};
 }
 
+// The loop a Python user writes (bench/python_loop.py measures the same in Python): 20 physics
+// steps of the scrape scene with the sensor attached, then a copy of the latest tactile frame, in
+// microseconds per iteration.
+Figure step20_tactile_loop_us(double budget_s) {
+  const auto spec = scene::load_scene("scrape");
+  world::World world(spec, 0);
+  sensors::TactileSensor sensor(world, spec.tactile);
+  double checksum = 0.0;
+  const Clock clock;
+  long long loops = 0;
+  while (clock.cpu_s() < budget_s) {
+    for (int k = 0; k < 10; ++k) {
+      for (int i = 0; i < 20; ++i) world.step();
+      const sensors::TactileFrame frame = sensor.latest();
+      checksum += frame.t;
+    }
+    loops += 10;
+  }
+  return {1e6 * clock.cpu_s() / static_cast<double>(loops), 1e6 * clock.wall_s() / static_cast<double>(loops),
+          {{"iterations", loops}, {"frames", sensor.frame_count()}, {"frame_t_sum_s", checksum}}};
+}
+
 tasks::Skill bench_skill(const Options& o) {
   if (!o.skill_path.empty()) return io::load_skill(o.skill_path);
   // The README's recipe at a smaller size: 4 scripted demonstrations, default build options.
@@ -166,6 +188,8 @@ std::vector<Measurement> measurements() {
        [](const Options& o) { return scene_rtf("grasp", false, o.budget_s); }},
       {"tactile_frame_us", "us per frame", "one frame of both 8x8 pads, held spatula (target 100)",
        [](const Options& o) { return tactile_frame_us(o.budget_s); }},
+      {"step20_tactile_loop", "us per iteration", "scrape scene: 20 physics steps, then a copy of the latest tactile frame (bench/python_loop.py runs it in Python)",
+       [](const Options& o) { return step20_tactile_loop_us(o.budget_s); }},
       {"learning_run_s", "s per run", "one 6 x 20 REPS run on scrape-elevated (target 20 on 2 cores)", learning_run},
   };
 }

@@ -9,48 +9,10 @@
 #include "engine/scene/scene_spec.hpp"
 #include "headless/commands.hpp"
 #include "headless/json_util.hpp"
+#include "engine/report/learning_report.hpp"
 #include "engine/report/skill_figures.hpp"
 
 namespace tactus::cli {
-
-namespace {
-
-Json learn_json(const std::string& scene, const tasks::Skill& skill, const tasks::LearnResult& r) {
-  Json j = learning_sets_json(scene, r);
-  // Final weights per phase: [phase][motion dim][component], their mean magnitude per phase, and
-  // the standard error of every weight over runs in the same layout (docs/scraping.md).
-  const int k = skill.components(), d = static_cast<int>(skill.motion.dims());
-  const auto by_phase = [&](const Eigen::VectorXd& values) {
-    const char* axis[] = {"x", "y", "z"};
-    Json phases = Json::array();
-    for (int ph = 0; ph < skill.phase_count(); ++ph) {
-      Json p;
-      for (int m = 0; m < d; ++m) {
-        Json comps = Json::array();
-        for (int c = 0; c < k; ++c) comps.push_back(values[tasks::feedback_index(skill, m, c, ph)]);
-        p[m < 3 ? axis[m] : std::to_string(m)] = comps;
-      }
-      phases.push_back(p);
-    }
-    return phases;
-  };
-  Json phases = by_phase(r.final_mean_over_runs);
-  const std::vector<double> magnitude = tasks::mean_abs_weight_by_phase(skill, r.final_mean_over_runs);
-  for (std::size_t ph = 0; ph < magnitude.size(); ++ph) phases[ph]["mean_abs_weight"] = magnitude[ph];
-  j["final_weights_by_phase"] = phases;
-  j["final_weights_by_phase_standard_error"] = by_phase(r.final_standard_error);
-  Json runs = Json::array();
-  for (const auto& m : r.final_mean) runs.push_back(std::vector<double>(m.data(), m.data() + m.size()));
-  j["final_weights_per_run"] = runs;
-  j["episodes"] = r.episodes_run;
-  j["simulated_s"] = r.simulated_s;
-  j["wall_s"] = r.wall_s;
-  j["episodes_per_s"] = r.wall_s > 0 ? static_cast<double>(r.episodes_run) / r.wall_s : 0.0;
-  j["real_time_factor"] = r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0;
-  return j;
-}
-
-}  // namespace
 
 Command learn_command() {
   CommandSpec spec{
@@ -104,24 +66,8 @@ Command learn_command() {
                          std::to_string(set) + "/" + std::to_string(total_sets - 1) + ": mean reward " +
                          io::format_number(s.run_mean.back()).substr(0, 8) + (s.failed ? ", failed episodes so far " + std::to_string(s.failed) : ""));
               });
-              Json j = learn_json(scene.name, skill, r);
-              if (!out.empty()) {
-                const std::filesystem::path dir = out;
-                io::write_file_atomic(dir / ("learning_" + scene.name + ".json"), j.dump(1) + "\n");
-                Eigen::MatrixXd table(static_cast<Eigen::Index>(r.sets.size()), 3 + o.runs);
-                std::vector<std::string> header = {"set", "mean_reward", "standard_error"};
-                for (int k = 0; k < o.runs; ++k) header.push_back("run_" + std::to_string(k));
-                for (std::size_t s = 0; s < r.sets.size(); ++s) {
-                  table(static_cast<Eigen::Index>(s), 0) = r.sets[s].set;
-                  table(static_cast<Eigen::Index>(s), 1) = r.sets[s].mean;
-                  table(static_cast<Eigen::Index>(s), 2) = r.sets[s].standard_error;
-                  for (int k = 0; k < o.runs; ++k) table(static_cast<Eigen::Index>(s), 3 + k) = r.sets[s].run_mean[static_cast<std::size_t>(k)];
-                }
-                io::write_csv_atomic(dir / ("rewards_" + scene.name + ".csv"), header, table);
-                tasks::Skill learned = skill;
-                learned.feedback_theta = r.final_mean_over_runs;
-                io::save_skill(dir / ("skill_" + scene.name + ".json"), learned);
-              }
+              Json j = report::learn_json(scene.name, skill, r);
+              if (!out.empty()) report::write_learning_files(out, scene.name, skill, r, o.runs, j);
               results.push_back(j);
               curves.push_back({scene.name, std::move(r)});
             }

@@ -11,6 +11,7 @@
 #include "algorithms/localization/synthetic.hpp"
 #include "engine/io/grasp_dataset.hpp"
 #include "engine/io/localization_model_json.hpp"
+#include "engine/report/localization_report.hpp"
 #include "engine/tasks/localization_eval.hpp"
 #include "headless/commands.hpp"
 
@@ -130,43 +131,6 @@ tasks::LocalizationSetup setup_from(const Args& args, loc::Method method) {
   return s;
 }
 
-Json params_json(const tasks::LocalizationSetup& s) {
-  switch (s.method) {
-    case loc::Method::kVoting: return io::voting_params_json(s.params.voting);
-    case loc::Method::kIcp: return io::icp_params_json(s.params.icp);
-    case loc::Method::kPhor: return io::phor_params_json(s.params.phor);
-  }
-  return Json::object();
-}
-
-Json setup_json(const tasks::LocalizationSetup& s) {
-  return {{"threshold_kpa", s.features.threshold_kpa},
-          {"frames", io::frame_choice_name(s.frames)},
-          {"seed", s.seed},
-          {"params", params_json(s)}};
-}
-
-Json pose_cm_deg(const Se2& p) {
-  const scene::InHandPose h = tasks::in_hand_from_pose(p);
-  return {{"x_cm", h.x_cm}, {"y_cm", h.y_cm}, {"angle_deg", h.angle_deg}};
-}
-
-Json estimate_json(const loc::PoseEstimate& e, int max_modes) {
-  Json out;
-  out["observations"] = e.observation_count;
-  out["estimate"] = e.valid ? pose_cm_deg(e.pose) : Json(nullptr);
-  Json modes = Json::array();
-  for (std::size_t m = 0; m < e.modes.size() && static_cast<int>(m) < max_modes; ++m) {
-    Json j = pose_cm_deg(e.modes[m].pose);
-    j[e.score_name] = e.modes[m].score;
-    j["support"] = e.modes[m].support;
-    modes.push_back(std::move(j));
-  }
-  out["mode_count"] = e.modes.size();
-  out["modes"] = std::move(modes);
-  return out;
-}
-
 int modes_arg(const Args& args) { return static_cast<int>(args.integer_or("--modes", 3, 0, 1000)); }
 
 const OptionSpec kModesOption{"--modes", "N", "modes listed per estimate, 0 .. 1000 (default 3)"};
@@ -206,34 +170,7 @@ Command evaluate_command() {
             progress("localize: " + loc::method_name(method) + " " + cv_name + " on " + std::to_string(data.grasps.size()) +
                      " grasps of " + data.object);
             const auto ev = tasks::evaluate_localization(data, setup, cv, group_size);
-            Json out;
-            out["data"] = path;
-            out["object"] = ev.object;
-            out["symmetry_deg"] = data.symmetry_deg;
-            out["method"] = loc::method_name(method);
-            out["cv"] = cv_name;
-            out["group_size"] = ev.group_size;
-            out["grasps"] = ev.grasp_count;
-            out["trials"] = ev.trials.size();
-            out["mean_position_error_cm"] = ev.mean_position_error_cm;
-            out["mean_angle_error_deg"] = ev.mean_angle_error_deg;
-            out["failed"] = ev.failed;
-            out["setup"] = setup_json(setup);
-            Json trials = Json::array();
-            for (const auto& t : ev.trials) {
-              Json j;
-              j["grasps"] = t.grasp_indices;
-              j["true_pose"] = pose_cm_deg(t.truth);
-              const Json e = estimate_json(t.estimate, max_modes);
-              j["estimate"] = e["estimate"];
-              j["position_error_cm"] = t.position_error_cm;
-              j["angle_error_deg"] = t.angle_error_deg;
-              j["observations"] = e["observations"];
-              j["mode_count"] = e["mode_count"];
-              j["modes"] = e["modes"];
-              trials.push_back(std::move(j));
-            }
-            out["per_trial"] = std::move(trials);
+            const Json out = report::localization_evaluation_json(path, data, setup, ev, cv_name, max_modes);
             print_result(out, args.has("--json"));
             return 0;
           }};
@@ -259,33 +196,7 @@ Command fit_command() {
             const auto setup = setup_from(args, method);
             const io::GraspDataset data = io::read_grasp_dataset(path);
             if (data.grasps.empty()) throw InputError(path + ": no grasps to build a model from");
-            std::vector<int> all(data.grasps.size());
-            for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-            const auto grasps = tasks::training_grasps(data, all, setup);
-            io::LocalizationModelFile file;
-            file.object = data.object;
-            file.symmetry_deg = data.symmetry_deg;
-            file.features = setup.features;
-            file.frames = setup.frames;
-            file.trained_on_file = path;
-            file.trained_on_grasps = static_cast<int>(grasps.size());
-            file.model = loc::fit_model(method, grasps, setup.params, setup.seed);
-            io::write_localization_model(out_path, file);
-            int observations = 0;
-            for (const auto& g : grasps) observations += static_cast<int>(g.observations.size());
-            Json out;
-            out["model"] = out_path;
-            out["method"] = loc::method_name(method);
-            out["object"] = data.object;
-            out["grasps"] = grasps.size();
-            out["observations"] = observations;
-            if (const auto* v = std::get_if<loc::VotingModel>(&file.model)) out["model_entries"] = v->size();
-            if (const auto* i = std::get_if<loc::IcpModel>(&file.model)) out["model_points"] = i->size();
-            if (const auto* p = std::get_if<loc::PhorModel>(&file.model)) {
-              out["primitive_features"] = p->primitive_count();
-              out["nodes"] = p->nodes.size();
-            }
-            out["setup"] = setup_json(setup);
+            const Json out = report::fit_localization_model(path, data, setup, out_path);
             print_result(out, args.has("--json"));
             return 0;
           }};
@@ -314,48 +225,7 @@ Command infer_command() {
               throw InputError(path + ": the grasps are of '" + data.object + "' but " + model_path +
                                " was fit on '" + file.object + "'");
             }
-            tasks::LocalizationSetup setup;
-            setup.features = file.features;
-            setup.frames = file.frames;
-            const Rng seeds(args.seed());
-            const double symmetry = deg_to_rad(file.symmetry_deg);
-            Json estimates = Json::array();
-            double sum_pos = 0.0, sum_ang = 0.0;
-            int with_truth = 0, failed = 0;
-            for (std::size_t k = 0; k < data.grasps.size(); ++k) {
-              const auto& g = data.grasps[k];
-              const auto est = loc::infer_pose(file.model, {{tasks::grasp_observations(g, setup), Se2::identity()}},
-                                               seeds.split(k).next_u64());
-              if (!est.valid) ++failed;
-              Json j;
-              j["index"] = g.index;
-              const Json e = estimate_json(est, max_modes);
-              for (const auto& [key, value] : e.items()) j[key] = value;
-              if (g.true_pose) {
-                const Se2 truth = tasks::pose_from_in_hand(*g.true_pose);
-                const auto err = loc::pose_error(est.valid ? est.pose : Se2::identity(), truth, symmetry);
-                j["true_pose"] = pose_cm_deg(truth);
-                j["position_error_cm"] = err.position_m * kCmPerM;
-                j["angle_error_deg"] = rad_to_deg(err.angle_rad);
-                sum_pos += err.position_m * kCmPerM;
-                sum_ang += rad_to_deg(err.angle_rad);
-                ++with_truth;
-              }
-              estimates.push_back(std::move(j));
-            }
-            Json out;
-            out["model"] = model_path;
-            out["method"] = loc::method_name(loc::model_method(file.model));
-            out["object"] = file.object;
-            out["data"] = path;
-            out["grasps"] = data.grasps.size();
-            out["failed"] = failed;
-            out["with_true_pose"] = with_truth;
-            if (with_truth > 0) {
-              out["mean_position_error_cm"] = sum_pos / with_truth;
-              out["mean_angle_error_deg"] = sum_ang / with_truth;
-            }
-            out["estimates"] = std::move(estimates);
+            const Json out = report::infer_localization(model_path, file, path, data, max_modes, args.seed());
             print_result(out, args.has("--json"));
             return 0;
           }};

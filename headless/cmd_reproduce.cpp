@@ -22,6 +22,7 @@
 #include "engine/tasks/timeseries_experiment.hpp"
 #include "headless/commands.hpp"
 #include "headless/json_util.hpp"
+#include "engine/report/learning_report.hpp"
 #include "engine/report/skill_figures.hpp"
 
 namespace tactus::cli {
@@ -129,7 +130,7 @@ struct LearnedTask {
 };
 
 Json learning_json(const std::string& scene, const tasks::Skill& skill, const tasks::LearnResult& r) {
-  Json j = learning_sets_json(scene, r);
+  Json j = report::learning_sets_json(scene, r);
   j["mean_abs_weight_by_phase"] = tasks::mean_abs_weight_by_phase(skill, r.final_mean_over_runs);
   j["final_weights"] = std::vector<double>(r.final_mean_over_runs.data(), r.final_mean_over_runs.data() + r.final_mean_over_runs.size());
   j["episodes"] = r.episodes_run;

@@ -9,6 +9,7 @@
 #include "engine/io/skill_json.hpp"
 #include "headless/commands.hpp"
 #include "engine/report/skill_figures.hpp"
+#include "engine/report/skill_report.hpp"
 
 namespace tactus::cli {
 
@@ -66,33 +67,7 @@ Command skill_build_command() {
             tasks::SkillBuildReport report;
             const tasks::Skill skill = tasks::build_skill(demos, names, o, &report);
             io::save_skill(out, skill);
-            Json j;
-            j["skill"] = out.string();
-            j["demonstrations"] = names.size();
-            j["frames"] = report.clusters.size();
-            j["components"] = skill.components();
-            Json ratio = Json::array();
-            for (int c = 0; c < skill.components(); ++c) ratio.push_back(skill.pca.explained_variance_ratio()[c]);
-            j["explained_variance_ratio"] = ratio;
-            j["phase_boundaries_normalized"] = skill.phase_summary.boundaries_normalized;
-            Json per_demo = Json::array();
-            for (const auto& b : skill.phase_summary.demo_boundaries_s) per_demo.push_back(b);
-            j["phase_boundaries_s"] = per_demo;
-            j["feedback_weights"] = skill.feedback_size();
-            j["alignment"] = tasks::alignment_name(skill.alignment);
-            if (skill.alignment == tasks::Alignment::kVoting) {
-              // How far each demonstration's first-image estimate is from the recorded truth.
-              Json errors = Json::array();
-              for (std::size_t d = 0; d < demos.size(); ++d) {
-                const auto& truth = demos[d].frames.front().object_in_hand;
-                if (!truth) continue;
-                const Se2 t{0.01 * truth->x_cm, 0.01 * truth->y_cm, deg_to_rad(truth->angle_deg)};
-                const Se2& e = report.first_pose[d];
-                errors.push_back({{"demo", d}, {"position_error_cm", 100.0 * std::hypot(e.x - t.x, e.y - t.y)},
-                                  {"angle_error_deg", std::abs(rad_to_deg(angle_diff(e.theta, t.theta)))}});
-              }
-              j["alignment_first_image_errors"] = errors;
-            }
+            Json j = report::skill_build_json(out, names, demos, skill, report);
             if (!args.has("--no-figures")) {
               const auto base = out.parent_path() / out.stem();
               const auto f31 = base.string() + "_fig3_1.png", f32 = base.string() + "_fig3_2.png";

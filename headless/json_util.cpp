@@ -32,18 +32,4 @@ Json in_hand_json(const scene::InHandPose& pose) {
   return {{"x_cm", pose.x_cm}, {"y_cm", pose.y_cm}, {"angle_deg", pose.angle_deg}};
 }
 
-Json learning_sets_json(const std::string& scene, const tasks::LearnResult& r) {
-  Json j;
-  j["scene"] = scene;
-  Json sets = Json::array();
-  for (const auto& s : r.sets) {
-    sets.push_back({{"set", s.set}, {"mean_reward", s.mean}, {"standard_error", s.standard_error},
-                    {"run_mean_reward", s.run_mean}, {"failed_episodes", s.failed}, {"kl", s.kl}});
-  }
-  j["sets"] = sets;
-  j["zero_feedback"] = {{"mean_reward", r.zero_feedback_mean}, {"standard_error", r.zero_feedback_standard_error}};
-  j["improvement"] = r.sets.back().mean - r.sets.front().mean;
-  return j;
-}
-
 }  // namespace tactus::cli

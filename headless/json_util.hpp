@@ -11,8 +11,5 @@ namespace tactus::cli {
 Json pose_json(const Eigen::Isometry3d& pose);    // {position_m, rpy_deg}
 Json body_poses_json(const world::World& world);  // dynamic bodies by name
 Json in_hand_json(const scene::InHandPose& pose); // {x_cm, y_cm, angle_deg}
-// The part of a learning result that `learn` and `reproduce all` write alike: scene, the evaluation
-// sets, the zero-feedback baseline and the improvement (docs/scraping.md, docs/reproduction.md).
-Json learning_sets_json(const std::string& scene, const tasks::LearnResult& r);
 
 }  // namespace tactus::cli

@@ -50,8 +50,8 @@ add_custom_target(tactus_python ALL DEPENDS ${TACTUS_PY_COPIES} _core)
 # `pip install .` (scikit-build-core, pyproject.toml): the package with its extension and the
 # assets it loads scenes and objects from (tactus/__init__.py points TACTUS_ASSETS_DIR there).
 if(SKBUILD)
+  # (the .py files come from pyproject.toml's wheel.packages)
   install(TARGETS _core LIBRARY DESTINATION tactus)
-  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tactus/ DESTINATION tactus FILES_MATCHING PATTERN "*.py")
   install(DIRECTORY ${CMAKE_SOURCE_DIR}/assets/ DESTINATION tactus/assets)
 endif()
 

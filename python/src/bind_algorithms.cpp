@@ -3,6 +3,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <limits>
 #include <optional>
@@ -178,21 +179,21 @@ void bind_algorithms(py::module_& m) {
       "(the CSV layout) or a tuple (t (n,), positions (n, dims)).");
   dmpm.def(
       "read_demo_csv",
-      [](const std::string& path) {
+      [](const std::filesystem::path& path) {
         io::DemoCsv csv = io::read_demo_csv(path);
         return py::make_tuple(csv.columns, csv.demo.times_s, csv.demo.positions);
       },
       py::arg("path"), "A demonstration CSV (t, dims...) as (columns, t, positions), checked as `dmp fit` does.");
   dmpm.def(
       "load_model",
-      [](const std::string& path) {
+      [](const std::filesystem::path& path) {
         io::DmpModel model = io::load_dmp_model(path);
         return py::make_tuple(model.columns, model.dmp);
       },
       py::arg("path"), "A model file of `dmp fit` (tactus.dmp-model) as (columns, Dmp).");
   dmpm.def(
       "save_model",
-      [](const std::string& path, const dmp::Dmp& d, const std::vector<std::string>& columns) {
+      [](const std::filesystem::path& path, const dmp::Dmp& d, const std::vector<std::string>& columns) {
         if (static_cast<Eigen::Index>(columns.size()) != d.dims()) {
           value_error("tactus.dmp.save_model: columns: " + std::to_string(columns.size()) + " names; the DMP has " +
                       std::to_string(d.dims()) + " dimensions");
@@ -202,7 +203,7 @@ void bind_algorithms(py::module_& m) {
       py::arg("path"), py::arg("dmp"), py::arg("columns"), "Writes a tactus.dmp-model file (atomically), as `dmp fit --out`.");
   dmpm.def(
       "write_trajectory_csv",
-      [](const std::string& path, const std::vector<std::string>& columns, const py::dict& trajectory, bool derivatives) {
+      [](const std::filesystem::path& path, const std::vector<std::string>& columns, const py::dict& trajectory, bool derivatives) {
         const dmp::Trajectory tr = trajectory_from(trajectory);
         if (static_cast<Eigen::Index>(columns.size()) != tr.positions.cols()) {
           value_error("tactus.dmp.write_trajectory_csv: columns: " + std::to_string(columns.size()) +
@@ -274,14 +275,14 @@ void bind_algorithms(py::module_& m) {
       "and the new `policy` (GaussianPolicy).");
   repsm.def(
       "read_samples",
-      [](const std::string& path) {
+      [](const std::filesystem::path& path) {
         io::RepsSamples s = io::read_reps_samples(path);
         return py::make_tuple(s.parameters, s.thetas, s.rewards);
       },
       py::arg("path"), "An episode CSV (reward, theta_1, ...) as (parameter names, thetas, rewards).");
   repsm.def(
       "save_policy",
-      [](const std::string& path, const learning::GaussianPolicy& p, std::optional<std::vector<std::string>> names) {
+      [](const std::filesystem::path& path, const learning::GaussianPolicy& p, std::optional<std::vector<std::string>> names) {
         std::vector<std::string> n;
         if (names) {
           n = *names;
@@ -298,14 +299,14 @@ void bind_algorithms(py::module_& m) {
       "Writes a tactus.gaussian-policy file as `reps update --policy-out` (atomically).");
   repsm.def(
       "load_policy",
-      [](const std::string& path) {
+      [](const std::filesystem::path& path) {
         io::PolicyFile f = io::load_policy(path);
         return py::make_tuple(f.parameters, f.policy);
       },
       py::arg("path"), "A tactus.gaussian-policy file as (parameter names, GaussianPolicy).");
   repsm.def(
       "write_samples_csv",
-      [](const std::string& path, const std::vector<std::string>& header, const py::object& values) {
+      [](const std::filesystem::path& path, const std::vector<std::string>& header, const py::object& values) {
         const Eigen::MatrixXd v = matrix_arg(values, "tactus.reps.write_samples_csv: values",
                                              static_cast<Eigen::Index>(header.size()));
         io::write_csv_atomic(path, header, v);

@@ -191,6 +191,66 @@ void bind_world(py::module_& m) {
 
   m.def("object_names", &scene::object_names, "Names of the shipped objects (assets/objects).");
 
+  // ---------------------------------------------------------------- Layout
+  py::class_<PyLayout>(m, "Layout", "The geometry of a sensor's pads (immutable): cell (r, c) of pad p at flat index\n"
+                                    "offset(p) + r * cols + c, the order of every (pads, rows, cols) array.")
+      .def_static("thesis_default", [] { return PyLayout{SensorLayout::thesis_default()}; },
+                  "two 8 x 8 pads of 2 cm cells, pad 1 shifted 1 cm along x (the thesis's gripper)")
+      .def_static(
+          "two_pads",
+          [](int rows, int cols, double pitch_m, double shift_x_m, double shift_y_m) {
+            checked_integer("tactus.Layout.two_pads", "rows", rows, 1, 1024);
+            checked_integer("tactus.Layout.two_pads", "cols", cols, 1, 1024);
+            checked_number("tactus.Layout.two_pads", "pitch_m", pitch_m, 1e-6, 1.0);
+            return PyLayout{SensorLayout::two_pads(rows, cols, pitch_m, shift_x_m, shift_y_m)};
+          },
+          py::arg("rows"), py::arg("cols"), py::arg("pitch_m"), py::arg("shift_x_m") = 0.0, py::arg("shift_y_m") = 0.0)
+      .def_property_readonly("pads", [](const PyLayout& l) { return l.layout->pad_count(); })
+      .def_property_readonly("cells", [](const PyLayout& l) { return l.layout->total_cells(); })
+      .def_property_readonly("shapes",
+                             [](const PyLayout& l) {
+                               std::vector<std::pair<int, int>> v;
+                               for (const auto& p : l.layout->pads) v.emplace_back(p.rows, p.cols);
+                               return v;
+                             },
+                             "[(rows, cols)] per pad")
+      .def_property_readonly(
+          "cell_centers_cm",
+          [](const PyLayout& l) {
+            const auto& L = *l.layout;
+            for (const auto& p : L.pads) {
+              if (p.rows != L.pads[0].rows || p.cols != L.pads[0].cols) value_error("Layout.cell_centers_cm: the pads have different shapes");
+            }
+            const int rows = L.pad_count() ? L.pads[0].rows : 0, cols = L.pad_count() ? L.pads[0].cols : 0;
+            py::array_t<double> out({L.pad_count(), rows, cols, 2});
+            double* d = out.mutable_data();
+            for (const auto& p : L.pads) {
+              for (int i = 0; i < p.cells(); ++i) {
+                *d++ = 100.0 * p.cell_centers_m(0, i);
+                *d++ = 100.0 * p.cell_centers_m(1, i);
+              }
+            }
+            return out;
+          },
+          "float64 (pads, rows, cols, 2) hand-plane cell centres, cm (a new array)")
+      .def("__eq__", [](const PyLayout& a, const PyLayout& b) {
+        if (a.layout == b.layout) return true;
+        if (a.layout->pad_count() != b.layout->pad_count()) return false;
+        for (int p = 0; p < a.layout->pad_count(); ++p) {
+          const auto &x = a.layout->pads[static_cast<std::size_t>(p)], &y = b.layout->pads[static_cast<std::size_t>(p)];
+          if (x.rows != y.rows || x.cols != y.cols || x.cell_centers_m != y.cell_centers_m) return false;
+        }
+        return true;
+      })
+      .def("__repr__", [](const PyLayout& l) {
+        std::string s = "Layout(";
+        for (int p = 0; p < l.layout->pad_count(); ++p) {
+          s += (p ? ", " : "") + std::to_string(l.layout->pads[static_cast<std::size_t>(p)].rows) + "x" +
+               std::to_string(l.layout->pads[static_cast<std::size_t>(p)].cols);
+        }
+        return s + ")";
+      });
+
   // ---------------------------------------------------------------- TactileFrame
   py::class_<PyFrame, std::shared_ptr<PyFrame>>(
       m, "TactileFrame",
@@ -246,6 +306,7 @@ void bind_world(py::module_& m) {
             return readonly_view<double>({pl.rows, pl.cols}, f.frame.pressure.pressure_kpa.data() + layout.pad_offset(pad), self);
           },
           py::arg("pad"), "float64 (rows, cols) of one pad, kPa; read-only view")
+      .def_property_readonly("layout", [](const PyFrame& f) { return PyLayout{f.frame.pressure.layout}; })
       .def_property_readonly("shape", [](const PyFrame& f) { return py::make_tuple(f.pads, f.rows, f.cols); },
                              "(pads, rows, cols)")
       .def("__repr__", [](const PyFrame& f) {

@@ -12,9 +12,10 @@ namespace py = pybind11;
 
 void bind_errors(py::module_& m);        // bind_errors.cpp: InputError -> ValueError
 void bind_world(py::module_& m);         // bind_world.cpp: Scene, World, Gripper, Body, TactileFrame, grasp
-void bind_algorithms(py::module_& m);    // bind_algorithms.cpp: dmp, reps, tactile
+void bind_algorithms(py::module_& m);    // bind_algorithms.cpp: dmp, reps
 void bind_localization(py::module_& m);  // bind_localization.cpp: localization fit / infer / cv
 void bind_tasks(py::module_& m);         // bind_tasks.cpp: skill build, learn
+void bind_tactile(py::module_& m);       // bind_tactile.cpp: similarity, normalization, alignment, PCA, phases, DTW
 void bind_io(py::module_& m);            // bind_io.cpp: recordings, grasp datasets
 
 // Argument checks before values reach C++, worded like the CLI's ("NAME: 'V' is out of range;

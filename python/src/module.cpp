@@ -7,6 +7,7 @@ PYBIND11_MODULE(_core, m) {
   tactus::python::bind_errors(m);
   tactus::python::bind_world(m);
   tactus::python::bind_algorithms(m);
+  tactus::python::bind_tactile(m);
   tactus::python::bind_localization(m);
   tactus::python::bind_tasks(m);
   tactus::python::bind_io(m);

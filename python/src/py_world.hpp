@@ -38,6 +38,11 @@ struct PyWorld {
 #endif
 };
 
+// tactus.Layout: the geometry of a sensor's pads (shared, immutable).
+struct PyLayout {
+  std::shared_ptr<const SensorLayout> layout;
+};
+
 // A snapshot of a TactileFrame with the derived arrays numpy views point into.
 struct PyFrame {
   static std::shared_ptr<PyFrame> snapshot(const sensors::TactileFrame& f);

@@ -17,12 +17,13 @@ if not _os.environ.get("TACTUS_ASSETS_DIR") and _os.path.isdir(_packaged_assets)
     _os.environ["TACTUS_ASSETS_DIR"] = _packaged_assets
 
 from . import _core  # noqa: E402
-from ._core import Body, Gripper, Pose, Scene, TactileFrame, World, object_names  # noqa: E402
+from ._core import Body, Gripper, Layout, Pose, Scene, TactileFrame, World, object_names  # noqa: E402
 from ._world import GraspResult, grasp  # noqa: E402
+from .learning import learn  # noqa: E402
 
 __all__ = [
-    "Body", "Gripper", "GraspResult", "Pose", "Scene", "TactileFrame", "World",
-    "grasp", "object_names",
+    "Body", "Gripper", "GraspResult", "Layout", "Pose", "Scene", "TactileFrame", "World",
+    "grasp", "learn", "object_names",
 ]
 __version__ = "0.1.0"
 
@@ -30,6 +31,6 @@ __version__ = "0.1.0"
 def __getattr__(name):
     # Submodules on first use (tactus.dmp, tactus.io, ...), so `import tactus` stays light.
     import importlib
-    if name in ("dmp", "reps", "tactile", "localization", "skill", "io", "learning", "envs", "sweep"):
+    if name in ("dmp", "reps", "tactile", "localization", "skill", "io", "envs", "sweep"):
         return importlib.import_module("." + name, __name__)
     raise AttributeError(f"module 'tactus' has no attribute '{name}'")

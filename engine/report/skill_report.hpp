@@ -1,0 +1,21 @@
+#pragma once
+// What `tactus-headless skill build` prints about a built skill, built here (below the front ends)
+// so the CLI and the Python package (tactus.skill.build) report the same JSON.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/io/recording.hpp"
+#include "engine/tasks/skill.hpp"
+
+namespace tactus::report {
+
+// skill (the file written), demonstrations, frames, components, explained variance, phase
+// boundaries, feedback weights, alignment and, for voting alignment, each demonstration's
+// first-image localization error. `names` are the recordings' paths as read.
+nlohmann::ordered_json skill_build_json(const std::filesystem::path& out, const std::vector<std::string>& names,
+                                        const std::vector<io::Recording>& demos, const tasks::Skill& skill,
+                                        const tasks::SkillBuildReport& build);
+
+}  // namespace tactus::report

@@ -1,0 +1,102 @@
+"""tactus.io: recordings and grasp datasets, read and written by the engine's own readers and writers.
+
+    rec = tactus.io.read_recording("demo.jsonl")
+    rec.frames          # pandas DataFrame, one row per tactile frame (t, hand pose, opening, ...)
+    rec.pressure_kpa    # numpy (frames, pads, rows, cols), kPa
+    ds = tactus.io.read_grasp_dataset("grasps.jsonl")
+    ds.images()         # numpy (grasps, pads, rows, cols); ds.true_poses: (grasps, 3)
+
+Messages of bad files are the CLI's (ValueError naming the file, line and field).
+"""
+import os
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _core
+from ._core.io import GraspDataset, read_grasp_dataset
+
+__all__ = ["GraspDataset", "Recording", "collect_grasps", "read_grasp_dataset", "read_recording"]
+
+
+@dataclass(frozen=True)
+class Recording:
+    """A recording (format tactus.recording, docs/recordings.md). Every array is a new numpy array
+    owned by this object (copies of the file's values), one row per frame."""
+
+    path: str
+    header: dict                 # task, scene, source, object, seed, physics_rate_hz, sensor_rate_hz, info
+    layout: "_core.Layout"
+    truncated: bool              # the file ended inside a line (killed while writing); that line is ignored
+    completeness: str            # "complete", "incomplete: ...", or "no closing line: completeness unknown"
+    frames: "object"             # pandas.DataFrame of the per-frame scalars (see columns below)
+    t: np.ndarray                # (n,) s
+    pressure_kpa: np.ndarray     # (n, pads, rows, cols) kPa
+    adc: np.ndarray              # (n, pads, rows, cols) raw counts
+    opening_m: np.ndarray        # (n,)
+    accel_g: np.ndarray          # (n, 2, 3) per jaw, hand frame
+    normal_force_n: np.ndarray   # (n, 2)
+    hand_position_m: np.ndarray  # (n, 3) measured end-effector position
+    hand_quat_wxyz: np.ndarray   # (n, 4)
+    target_position_m: np.ndarray
+    target_quat_wxyz: np.ndarray
+    object_in_hand: np.ndarray   # (n, 3) x_cm, y_cm, angle_deg; NaN where nothing was held
+    extra: dict = field(default_factory=dict)
+
+    def __len__(self):
+        return len(self.t)
+
+
+def _frames_table(d):
+    import pandas as pd  # imported here: `import tactus` does not need pandas
+
+    cols = {"t": d["t"], "opening_m": d["opening_m"]}
+    for i, axis in enumerate("xyz"):
+        cols[f"hand_{axis}_m"] = d["hand_position_m"][:, i]
+    for i, c in enumerate("wxyz"):
+        cols[f"hand_q{c}"] = d["hand_quat_wxyz"][:, i]
+    for i, axis in enumerate("xyz"):
+        cols[f"target_{axis}_m"] = d["target_position_m"][:, i]
+    for i, c in enumerate("wxyz"):
+        cols[f"target_q{c}"] = d["target_quat_wxyz"][:, i]
+    for i, name in enumerate(("object_x_cm", "object_y_cm", "object_angle_deg")):
+        cols[name] = d["object_in_hand"][:, i]
+    for j in range(2):
+        cols[f"normal_force_{j}_n"] = d["normal_force_n"][:, j]
+        for i, axis in enumerate("xyz"):
+            cols[f"accel_{j}_{axis}_g"] = d["accel_g"][:, j, i]
+    # Pressures as the tactile CSV names them (p0_r0_c0, ...), one column per cell.
+    p = d["pressure_kpa"]
+    n, pads, rows, cols_ = p.shape
+    flat = p.reshape(n, -1)
+    k = 0
+    for pad in range(pads):
+        for r in range(rows):
+            for c in range(cols_):
+                cols[f"p{pad}_r{r}_c{c}"] = flat[:, k]
+                k += 1
+    return pd.DataFrame(cols)
+
+
+def read_recording(path):
+    """Reads a recording with the engine's reader (as the CLI and the studio do) and returns a
+    Recording: `frames` is a pandas DataFrame with columns t, opening_m, hand_x_m .. hand_qz,
+    target_x_m .. target_qz, object_x_cm, object_y_cm, object_angle_deg, normal_force_{0,1}_n,
+    accel_{0,1}_{x,y,z}_g and p{pad}_r{row}_c{col} (kPa); the arrays are numpy."""
+    d = _core.io._read_recording(str(path))
+    return Recording(path=str(path), header=d["header"], layout=d["layout"], truncated=d["truncated"],
+                     completeness=d.get("completeness", "no closing line: completeness unknown"),
+                     frames=_frames_table(d), t=d["t"], pressure_kpa=d["pressure_kpa"], adc=d["adc"],
+                     opening_m=d["opening_m"], accel_g=d["accel_g"], normal_force_n=d["normal_force_n"],
+                     hand_position_m=d["hand_position_m"], hand_quat_wxyz=d["hand_quat_wxyz"],
+                     target_position_m=d["target_position_m"], target_quat_wxyz=d["target_quat_wxyz"],
+                     object_in_hand=d["object_in_hand"])
+
+
+def collect_grasps(object, count, out=None, force_n=15.0, offset_cm=None, angle_min_deg=None, angle_max_deg=None,
+                   frames=1, scene="grasp", seed=0, progress=None):
+    """Collects a grasp dataset as `tactus-headless grasps --object OBJECT --count N` does (same code,
+    ranges and defaults; `out` gets the same bytes) and returns it as a GraspDataset. The grasps run
+    without the GIL; progress(done, total) is called with it."""
+    return _core.io.collect_grasps(object, count, None if out is None else os.fspath(out), force_n, offset_cm,
+                                   angle_min_deg, angle_max_deg, frames, os.fspath(scene), seed, progress)
