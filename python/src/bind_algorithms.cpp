@@ -126,7 +126,13 @@ void bind_algorithms(py::module_& m) {
       .def_property_readonly("goal_scaling", &dmp::Dmp::goal_scaling)
       .def_property_readonly("max_stable_dt_s",
                              [](const dmp::Dmp& d) { return dmp::max_stable_step_s(d.gains(), d.demo_tau()); })
-      .def("rollout", &rollout_like_cli, py::arg("start") = py::none(), py::arg("goal") = py::none(),
+      .def(
+          "rollout",
+          [](const dmp::Dmp& d, const std::optional<Eigen::VectorXd>& start, const std::optional<Eigen::VectorXd>& goal,
+             std::optional<double> tau, double dt, std::optional<double> duration) {
+            return trajectory_dict(rollout_like_cli(d, start, goal, tau, dt, duration));
+          },
+          py::arg("start") = py::none(), py::arg("goal") = py::none(),
            py::arg("tau") = py::none(), py::arg("dt") = 0.002, py::arg("duration") = py::none(),
            "Runs the DMP with a fixed step as `tactus-headless dmp rollout` does (same checks and\n"
            "integration): returns a dict of new arrays t (n,), phase (n,), positions, velocities,\n"

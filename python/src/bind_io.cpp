@@ -46,14 +46,6 @@ void require_uniform(const SensorLayout& layout, const std::string& where) {
   }
 }
 
-py::dict pose_dict(const Eigen::Isometry3d& T) {
-  py::dict d;
-  const Eigen::Quaterniond q(T.rotation());
-  d["position_m"] = Eigen::Vector3d(T.translation());
-  d["quat_wxyz"] = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
-  return d;
-}
-
 py::dict recording_dict(const io::Recording& rec) {
   const auto& h = rec.header;
   const SensorLayout& layout = *h.layout;

@@ -53,6 +53,7 @@ MethodOptions options_from(const py::kwargs& kw, const std::string& where) {
   MethodOptions o;
   for (const auto& [key, value] : kw) {
     const auto k = key.cast<std::string>();
+    try {
     if (k == "threshold_kpa") o.threshold_kpa = value.cast<double>();
     else if (k == "frames") o.frames = value.cast<std::string>();
     else if (k == "neighbors") o.neighbors = value.cast<int>();
@@ -75,6 +76,9 @@ MethodOptions options_from(const py::kwargs& kw, const std::string& where) {
                            "' (allowed: threshold_kpa, frames, neighbors, bandwidth_cm, bandwidth_deg, relative_pose, "
                            "grid_rotations, mean_shift_starts, angle_prior, angle_margin_deg, angle_gap_deg, icp_init, "
                            "icp_starts, icp_weight, icp_iterations, codebook, particles)");
+    }
+    } catch (const py::cast_error&) {
+      throw py::type_error(where + ": " + k + ": wrong type " + std::string(py::str(py::type::of(value).attr("__name__"))));
     }
   }
   return o;

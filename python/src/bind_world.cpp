@@ -233,7 +233,7 @@ void bind_world(py::module_& m) {
             return out;
           },
           "float64 (pads, rows, cols, 2) hand-plane cell centres, cm (a new array)")
-      .def("__eq__", [](const PyLayout& a, const PyLayout& b) {
+      .def("__eq__", [](const PyLayout& a, const PyLayout& b) -> bool {
         if (a.layout == b.layout) return true;
         if (a.layout->pad_count() != b.layout->pad_count()) return false;
         for (int p = 0; p < a.layout->pad_count(); ++p) {
@@ -241,7 +241,7 @@ void bind_world(py::module_& m) {
           if (x.rows != y.rows || x.cols != y.cols || x.cell_centers_m != y.cell_centers_m) return false;
         }
         return true;
-      })
+      }, py::is_operator())
       .def("__repr__", [](const PyLayout& l) {
         std::string s = "Layout(";
         for (int p = 0; p < l.layout->pad_count(); ++p) {
@@ -324,7 +324,7 @@ void bind_world(py::module_& m) {
                              },
                              "pose of the object's reference frame in the world (a copy)")
       .def_property_readonly("mass_kg", [](const BodyHandle& b) { return b.body->mass_kg(); })
-      .def("__eq__", [](const BodyHandle& a, const BodyHandle& b) { return a.body == b.body; })
+      .def("__eq__", [](const BodyHandle& a, const BodyHandle& b) { return a.body == b.body; }, py::is_operator())
       .def("__hash__", [](const BodyHandle& b) { return std::hash<const void*>()(b.body); })
       .def("__repr__", [](const BodyHandle& b) { return "Body('" + b.body->name + "')"; });
 
