@@ -158,11 +158,15 @@ def test_tactile_similarity_and_pca_equal_cli(tmp_path):
 
 
 def test_tactile_dtw_normalization_and_warp():
-    # DTW of a series with itself follows the diagonal.
+    # DTW maximizes the summed similarity along a monotone path (thesis 3.4), by hand on 2 x 2:
+    # diagonal 1 + 1 = 2, right then down 1 + 5 + 1 = 7, down then right 1 + 2 + 1 = 4.
+    sim, path = tactus.tactile.dtw(np.array([[1.0, 5.0], [2.0, 1.0]]))
+    assert sim == 7.0 and path == [(0, 0), (0, 1), (1, 1)]
     rng = np.random.default_rng(0)
     a = np.clip(rng.normal(3, 2, size=(5, 128)), 0, None)
-    sim, path = tactus.tactile.dtw(tactus.tactile.similarity_cross(a, a))
-    assert path == [(i, i) for i in range(5)]
+    s = tactus.tactile.similarity_cross(a, a)
+    sim, path = tactus.tactile.dtw(s, window=0)  # a band of width 0 leaves only the diagonal
+    assert path == [(i, i) for i in range(5)] and sim == pytest.approx(np.trace(s))
     z = tactus.tactile.standardize(a)
     np.testing.assert_allclose(z.mean(axis=0), 0, atol=1e-12)
     d = tactus.tactile.subtract_first_frame(a)
