@@ -1,9 +1,9 @@
 # Two entry points (see README.md):
 #   make run   install what is missing, build, start the desktop app
-#   make test  install what is missing, build, run the whole test suite (but the `long` soak test),
-#              then the sanitizer stages of scripts/ci-sanitize.sh: ASan + UBSan (build/san-asan)
-#              and TSan (build/san-tsan). SANITIZE=asan|tsan runs one of them, SANITIZE=0 none
-#              (docs/hardening.md has what each stage covers and costs).
+#   make test  install what is missing, build, run the whole test suite (but the `long` soak test)
+#   make test-sanitize  the sanitizer stages of scripts/ci-sanitize.sh: ASan + UBSan
+#              (build/san-asan) and TSan (build/san-tsan); SANITIZE=asan|tsan runs one of them
+#              (docs/hardening.md has what each stage covers and costs). .ci/run runs both targets.
 BUILD_DIR ?= build/release
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
@@ -29,12 +29,9 @@ run: build
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE long
-ifneq ($(SANITIZE),0)
-	@$(MAKE) --no-print-directory test-sanitize
-endif
 
-# The sanitizer stages alone (no release suite): clang ASan+UBSan build of the test programs
-# (build/san-asan) and/or TSan build of the threaded ones (build/san-tsan); SANITIZE=asan|tsan|all.
+# The sanitizer stages (their own builds, no release suite): clang ASan+UBSan build of the test
+# programs (build/san-asan) and/or TSan build of the threaded ones (build/san-tsan); SANITIZE=asan|tsan|all.
 test-sanitize: setup
 	JOBS=$(JOBS) ./scripts/ci-sanitize.sh $(if $(filter 0 1,$(SANITIZE)),all,$(SANITIZE))
 
