@@ -27,7 +27,7 @@ set(TACTUS_ASAN_SKIP "tactus_tests_algorithms_localization;tactus_tests_algorith
 # or on tiny inputs (the corpus replays) are compiled at -O0, 3 to 8 times cheaper than -O1 per
 # file. Not the in-process test programs: their -O0 copies of Eigen's out-of-line templates would
 # be the ones the linker keeps, and the libraries would run them.
-set(TACTUS_SANITIZE_O0_REGEX "^(tactus_tests_cli_(bad_input|foundation|localize|scraping)|fuzz_[a-z_]+)$"
+set(TACTUS_SANITIZE_O0_REGEX "^(tactus_tests_cli_(bad_input|faults|foundation|localize|scraping)|fuzz_[a-z_]+)$"
     CACHE STRING "Targets compiled at -O0 in sanitizer builds (regular expression)")
 set(TACTUS_SANITIZE "" CACHE STRING "Sanitizer build: '', 'address' or 'thread'")
 if(TACTUS_SANITIZE STREQUAL "address")

@@ -393,7 +393,7 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
     {
       RecordingController& rec = studio->recording();
       Json demos = Json::array();
-      for (const auto& d : rec.demos()) demos.push_back({{"file", d.path.string()}, {"frames", d.frames}, {"max_kpa", d.max_kpa}});
+      for (const auto& d : rec.demos()) demos.push_back({{"file", d.path.string()}, {"frames", d.frames}, {"max_kpa", d.max_kpa}, {"completeness", d.completeness}});
       s["recording"] = {{"dir", rec.settings().dir.string()},
                         {"demonstrations", demos},
                         {"take", rec.take_path().string()},  // "" unless a take was left unsaved

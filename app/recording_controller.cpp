@@ -43,6 +43,9 @@ Demonstration describe(const std::filesystem::path& path, const io::Recording& r
   for (const auto& f : rec.frames) {
     if (f.sensors.pressure.pressure_kpa.size() > 0) d.max_kpa = std::max(d.max_kpa, f.sensors.pressure.pressure_kpa.maxCoeff());
   }
+  d.completeness = io::completeness(rec);
+  d.complete = io::is_complete(rec) || rec.version < 2;
+  d.selected = d.complete;  // as `skill build` does: an incomplete one only when the user asks
   return d;
 }
 
@@ -114,7 +117,7 @@ void RecordingController::start() {
 
 void RecordingController::stop() {
   if (state_ != TakeState::kRecording) return;
-  writer_->close();
+  writer_->close("stopped");
   writer_.reset();
   state_ = TakeState::kStopped;
 }
@@ -158,12 +161,9 @@ void RecordingController::on_frame(const sensors::TactileFrame& f) {
     // A full disk or a vanished folder must not take the simulation down: the take ends here,
     // with what reached the file.
     error_ = std::string("recording stopped: ") + e.what();
-    try {
-      stop();
-    } catch (const std::exception&) {
-      writer_.reset();
-      state_ = TakeState::kStopped;
-    }
+    writer_->abandon(e.what());  // the closing line says why, if the disk takes it
+    writer_.reset();
+    state_ = TakeState::kStopped;
     return;
   }
   timeline_.t_s.push_back(static_cast<float>(f.t));

@@ -46,6 +46,8 @@ struct Demonstration {
   int frames = 0;
   double duration_s = 0.0;
   double max_kpa = 0.0;
+  std::string completeness = "complete";  // io::completeness() of the file
+  bool complete = true;                   // ran to its end (a version 1 file cannot say: true)
   bool selected = true;  // used for the next skill build
 };
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "algorithms/common/angles.hpp"
@@ -12,11 +13,13 @@
 #include "algorithms/common/rng.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/csv.hpp"
+#include "engine/io/json_fields.hpp"
 #include "engine/io/recording.hpp"
 #include "engine/io/skill_json.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/tasks/demonstration.hpp"
 #include "engine/tasks/learning.hpp"
+#include "engine/tasks/learning_checkpoint.hpp"
 #include "engine/tasks/reproduction.hpp"
 #include "engine/tasks/skill.hpp"
 #include "engine/tasks/timeseries_experiment.hpp"
@@ -326,19 +329,99 @@ struct AllOutcome {
   fs::path report;
 };
 
-AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, const std::string& command_line) {
+constexpr const char* kAllCheckpointFormat = "tactus.reproduce-checkpoint";
+constexpr const char* kAllCheckpointName = "reproduce.checkpoint.json";
+
+// What `reproduce all` keeps between parts (DIR/reproduce.checkpoint.json, written atomically after
+// every part and after every set of the learning): the finished parts' results, report sections
+// and timings, and the learning's progress. `--resume DIR` continues from it.
+struct AllCheckpoint {
+  Json settings;
+  std::string started;
+  Json parts = Json::array();            // [{"key", "results", "section", "part", "wall_s", "cpu_s"}]
+  Json learning_done = Json::array();    // learning part: results of the scenes finished
+  std::optional<tasks::LearnState> learning_current;
+
+  void save(const fs::path& dir) const {
+    Json c;
+    c["format"] = kAllCheckpointFormat;
+    c["version"] = 1;
+    c["settings"] = settings;
+    c["started"] = started;
+    c["parts"] = parts;
+    c["learning_done"] = learning_done;
+    if (learning_current) c["learning_current"] = tasks::learn_state_to_json(*learning_current);
+    io::write_file_atomic(dir / kAllCheckpointName, c.dump() + "\n");
+    tasks::checkpoint_written();
+  }
+};
+
+AllCheckpoint load_all_checkpoint(const fs::path& dir, const Json& settings) {
+  namespace jf = io::json_fields;
+  const fs::path path = dir / kAllCheckpointName;
+  if (!fs::exists(path)) {
+    throw InputError("tactus-headless reproduce all: --resume " + dir.string() + ": no checkpoint " + path.string() +
+                     " (the run finished, or never wrote one); run with --out to start afresh");
+  }
+  const Json c = jf::parse(io::read_file(path), path.string());
+  jf::require_format(c, kAllCheckpointFormat, 1, path.string());
+  const Json& had = jf::member(c, "settings", path.string());
+  if (had != settings) {
+    throw InputError("tactus-headless reproduce all: --resume " + dir.string() + ": the checkpoint was made with " + had.dump() +
+                     ", this command has " + settings.dump() + "; give the killed run's --seed and --quick again");
+  }
+  AllCheckpoint k;
+  k.settings = settings;
+  k.started = jf::text(jf::member(c, "started", path.string()), path.string() + ": started");
+  k.parts = jf::member(c, "parts", path.string());
+  k.learning_done = jf::member(c, "learning_done", path.string());
+  if (!k.parts.is_array() || !k.learning_done.is_array() || k.parts.size() > 4) {
+    throw InputError(path.string() + ": parts and learning_done must be lists (at most 4 parts)");
+  }
+  if (c.contains("learning_current")) k.learning_current = tasks::learn_state_from_json(c.at("learning_current"), path.string() + ": learning_current");
+  return k;
+}
+
+AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, const std::string& command_line, bool resume) {
+  const Json settings = {{"seed", seed}, {"quick", c.quick}};
+  AllCheckpoint k = resume ? load_all_checkpoint(dir, settings) : AllCheckpoint{};
   make_dir(dir, "--out");
   const tasks::MachineInfo machine = tasks::machine_info();
-  const std::string started = now_utc();
+  if (!resume) {
+    k.settings = settings;
+    k.started = now_utc();
+  } else {
+    progress("reproduce: resuming " + dir.string() + " after " + std::to_string(k.parts.size()) + " of 4 parts");
+  }
+  const std::string started = k.started;
   const tasks::PartClock total("total");
   const Rng master(seed);
-  const auto part_seed = [&](std::uint64_t k) { return master.split(k).next_u64() >> 1; };
+  const auto part_seed = [&](std::uint64_t n) { return master.split(n).next_u64() >> 1; };
   AllOutcome out;
   Json results;
   results["seed"] = seed;
   results["quick"] = c.quick;
+  std::vector<std::string> sections;
+  double earlier_wall_s = 0.0, earlier_cpu_s = 0.0;  // of the parts a resumed run does not repeat
+  for (const auto& p : k.parts) {
+    results[p.at("key").get<std::string>()] = p.at("results");
+    sections.push_back(p.at("section").get<std::string>());
+    out.parts.push_back({p.at("part").get<std::string>(), p.at("wall_s").get<double>(), p.at("cpu_s").get<double>()});
+    earlier_wall_s += out.parts.back().wall_s;
+    earlier_cpu_s += out.parts.back().cpu_s;
+  }
+  const auto part_done = [&](const std::string& key, const std::string& section, const tasks::PartTiming& t) {
+    sections.push_back(section);
+    out.parts.push_back(t);
+    k.parts.push_back({{"key", key}, {"results", results[key]}, {"section", section}, {"part", t.part}, {"wall_s", t.wall_s}, {"cpu_s", t.cpu_s}});
+    k.learning_done = Json::array();
+    k.learning_current.reset();
+    k.save(dir);
+  };
+  const auto todo = [&](std::size_t part) { return k.parts.size() < part; };
 
   // 1. Localization tables.
+  if (todo(1)) {
   progress("reproduce: 1/4 localization tables");
   tasks::PartClock clock1("localization tables (grasp datasets, PHOR / voting / ICP, loo and l10o)");
   const fs::path loc_dir = make_dir(dir / "localization", "--out");
@@ -373,20 +456,25 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
                          {"object_index", "method_index", "loo_position_cm", "loo_angle_deg", "l10o_position_cm", "l10o_angle_deg"}, csv);
     results["localization"] = lj;
   }
-  out.parts.push_back(clock1.stop());
+  part_done("localization", localization_section(tables), clock1.stop());
+  }
 
   // 2. Time series.
+  if (todo(2)) {
   progress("reproduce: 2/4 time series (push / pull)");
   tasks::PartClock clock2("time series (grasp dataset, 2 x " + std::to_string(c.timeseries.actions.count) + " actions, DTW)");
   const auto ts = tasks::reproduce_timeseries(c.timeseries, part_seed(2), dir / "timeseries", progress);
   results["timeseries"] = timeseries_json(ts, dir / "timeseries");
   io::write_file_atomic(dir / "timeseries" / "summary.json", results["timeseries"].dump(1) + "\n");
-  out.parts.push_back(clock2.stop());
+  part_done("timeseries", timeseries_section(ts, c), clock2.stop());
+  }
 
   // 3. Skill.
+  const fs::path skill_dir = dir / "skill";
+  if (todo(3)) {
   progress("reproduce: 3/4 demonstrations and skill");
   tasks::PartClock clock3("skill (" + std::to_string(c.demos) + " demonstrations, build, Fig. 3.1 / 3.2)");
-  const fs::path skill_dir = make_dir(dir / "skill", "--out");
+  make_dir(skill_dir, "--out");
   const fs::path demo_dir = make_dir(skill_dir / "demos", "--out");
   const auto demo_scene = scene::load_scene(c.demo_scene);
   std::vector<io::Recording> demos;
@@ -418,9 +506,13 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
     sj["feedback_weights"] = skill.feedback_size();
     results["skill"] = sj;
   }
-  out.parts.push_back(clock3.stop());
+  part_done("skill", skill_section(skill, build_report, c), clock3.stop());
+  }
 
-  // 4. Learning on both altered scenes.
+  // 4. Learning on both altered scenes. The skill is read back from the file part 3 saved (the
+  // same numbers: a skill file holds every bit the learning uses).
+  if (todo(4)) {
+  const tasks::Skill skill = io::load_skill(skill_dir / "skill.json");
   progress("reproduce: 4/4 learning (REPS)");
   tasks::PartClock clock4("learning (" + std::to_string(c.learn_scenes.size()) + " tasks x " + std::to_string(c.learn.runs) +
                           " runs x " + std::to_string(c.learn.updates + 1) + " sets x " + std::to_string(c.learn.episodes) +
@@ -429,24 +521,39 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
   std::vector<LearnedTask> learned;
   std::vector<LearningCurve> curves;
   Json lj = Json::array();
+  const std::optional<tasks::LearnState> resume_state = k.learning_current;
   for (std::size_t t = 0; t < c.learn_scenes.size(); ++t) {
     const auto scene = scene::load_scene(c.learn_scenes[t]);
     const int total_sets = c.learn.updates + 1;
-    auto r = tasks::learn_feedback(skill, scene, c.learn, part_seed(10 + t), [&](int run, int set, const tasks::SetStats& s) {
-      progress("learn " + scene.name + ": run " + std::to_string(run + 1) + "/" + std::to_string(c.learn.runs) + ", set " +
-               std::to_string(set) + "/" + std::to_string(total_sets - 1) + ": mean reward " + fixed(s.run_mean.back(), 3));
-    });
+    tasks::LearnResult r;
+    if (t < k.learning_done.size()) {
+      r = tasks::learn_result_from_json(k.learning_done[t], std::string(kAllCheckpointName) + ": learning_done");
+    } else {
+      tasks::LearnOptions lo = c.learn;
+      if (t == k.learning_done.size() && resume_state) lo.resume = &*resume_state;
+      lo.on_checkpoint = [&](const tasks::LearnState& st) {
+        k.learning_current = st;
+        k.save(dir);
+      };
+      r = tasks::learn_feedback(skill, scene, lo, part_seed(10 + t), [&](int run, int set, const tasks::SetStats& s) {
+        progress("learn " + scene.name + ": run " + std::to_string(run + 1) + "/" + std::to_string(c.learn.runs) + ", set " +
+                 std::to_string(set) + "/" + std::to_string(total_sets - 1) + ": mean reward " + fixed(s.run_mean.back(), 3));
+      });
+      k.learning_done.push_back(tasks::learn_result_to_json(r));
+      k.learning_current.reset();
+      k.save(dir);
+    }
     Json j = learning_json(scene.name, skill, r);
     io::write_file_atomic(learn_dir / ("learning_" + scene.name + ".json"), j.dump(1) + "\n");
     Eigen::MatrixXd table(static_cast<Eigen::Index>(r.sets.size()), 3 + c.learn.runs);
     std::vector<std::string> header = {"set", "mean_reward", "standard_error"};
-    for (int k = 0; k < c.learn.runs; ++k) header.push_back("run_" + std::to_string(k));
+    for (int n = 0; n < c.learn.runs; ++n) header.push_back("run_" + std::to_string(n));
     for (std::size_t s = 0; s < r.sets.size(); ++s) {
       const auto row = static_cast<Eigen::Index>(s);
       table(row, 0) = r.sets[s].set;
       table(row, 1) = r.sets[s].mean;
       table(row, 2) = r.sets[s].standard_error;
-      for (int k = 0; k < c.learn.runs; ++k) table(row, 3 + k) = r.sets[s].run_mean[static_cast<std::size_t>(k)];
+      for (int n = 0; n < c.learn.runs; ++n) table(row, 3 + n) = r.sets[s].run_mean[static_cast<std::size_t>(n)];
     }
     io::write_csv_atomic(learn_dir / ("rewards_" + scene.name + ".csv"), header, table);
     tasks::Skill with_weights = skill;
@@ -459,8 +566,11 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
   write_reward_figure(learn_dir / "fig4_4.png", curves);
   results["learning"] = {{"updates", c.learn.updates}, {"episodes", c.learn.episodes}, {"runs", c.learn.runs},
                          {"initial_sigma", c.learn.initial_sigma}, {"epsilon", c.learn.epsilon}, {"tasks", lj}};
-  out.parts.push_back(clock4.stop());
-  const tasks::PartTiming all = total.stop();
+  part_done("learning", learning_section(learned, skill, c), clock4.stop());
+  }
+  tasks::PartTiming all = total.stop();
+  all.wall_s += earlier_wall_s;
+  all.cpu_s += earlier_cpu_s;
   const tasks::MachineInfo machine_end = tasks::machine_info();
 
   // Results (deterministic for a seed) and timing (this run's machine and clock) apart.
@@ -470,6 +580,7 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
                        {"load_average_start", machine.load_average}, {"load_average_end", machine_end.load_average}};
   timing["threads"] = c.threads;
   timing["started"] = started;
+  timing["resumed"] = resume;
   Json parts = Json::array();
   for (const auto& p : out.parts) parts.push_back({{"part", p.part}, {"wall_s", p.wall_s}, {"cpu_s", p.cpu_s}});
   timing["parts"] = parts;
@@ -492,15 +603,14 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
   for (const auto& p : out.parts) trows.push_back({p.part, fixed(p.wall_s, 1), fixed(p.cpu_s, 1)});
   trows.push_back({"**total**", "**" + fixed(all.wall_s, 1) + "**", "**" + fixed(all.cpu_s, 1) + "**"});
   md += tasks::markdown_table({"part", "wall (s)", "CPU, all threads (s)"}, trows) + "\n";
-  md += localization_section(tables);
-  md += timeseries_section(ts, c);
-  md += skill_section(skill, build_report, c);
-  md += learning_section(learned, skill, c);
+  for (const auto& section : sections) md += section;
   md += "## Files\n\n`results.json` (every number above), `timing.json` (machine, time per part), and per part the "
         "folders `localization/`, `timeseries/`, `skill/`, `learning/` with the raw CSV / JSON / JSON Lines and the "
         "figures.\n";
   out.report = dir / "report.md";
   io::write_file_atomic(out.report, md);
+  std::error_code ec;
+  fs::remove(dir / kAllCheckpointName, ec);  // finished: nothing to resume
   out.results = results;
   return out;
 }
@@ -579,21 +689,29 @@ Command reproduce_all_command() {
       "lists the machine and the time of every part; results.json and timing.json hold the numbers;\n"
       "DIR/localization, timeseries, skill and learning the raw files (docs/reproduction.md).\n"
       "--quick uses tiny counts (2 tools x 8 grasps, 3 + 3 actions, 2 demonstrations, 1 run of 1 update\n"
-      "of 2 episodes) to check that everything runs; its numbers mean nothing.",
+      "of 2 episodes) to check that everything runs; its numbers mean nothing.\n"
+      "After every part and every learning set it checkpoints to DIR/reproduce.checkpoint.json (atomically;\n"
+      "removed at the end): a killed run continues with --resume DIR and ends with the same result files.",
       {{"--out", "DIR", "folder for the report and every result (created if missing)"},
+       {"--resume", "DIR", "continue the killed run whose --out was DIR from its checkpoint (same --seed and --quick)"},
        {"--quick", "", "tiny counts, for a smoke test of the whole pipeline (a minute or so)"},
        {"--threads", "T", "worker threads, 1 .. 256 (default: the machine's cores)"},
        {"--seed", "N", "seed of every random choice (default 0)"},
        {"--json", "", "print one JSON object"}}};
   return {spec, [](const Args& args) {
-            const fs::path dir = args.text("--out");
+            const bool resume = args.has("--resume");
+            if (resume && args.has("--out") && fs::path(args.text("--out")).lexically_normal() != fs::path(args.text("--resume")).lexically_normal()) {
+              throw InputError("tactus-headless reproduce all: --resume " + args.text("--resume") + " continues the run whose --out was " +
+                               args.text("--resume") + "; --out " + args.text("--out") + " names another folder");
+            }
+            const fs::path dir = resume ? args.text("--resume") : args.text("--out");
             const int threads = static_cast<int>(args.integer_or("--threads", default_threads(), 1, 256));
             const bool quick = args.has("--quick");
             const AllConfig c = make_config(quick, threads);
             std::string cmd = "tactus-headless reproduce all --out " + dir.string() + " --seed " + std::to_string(args.seed());
             if (quick) cmd += " --quick";
             if (args.has("--threads")) cmd += " --threads " + std::to_string(threads);
-            const AllOutcome o = run_all(c, args.seed(), dir, cmd);
+            const AllOutcome o = run_all(c, args.seed(), dir, cmd, resume);
             Json j;
             j["report"] = o.report.string();
             j["quick"] = quick;

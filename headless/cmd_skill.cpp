@@ -21,7 +21,9 @@ Command skill_build_command() {
       "spectral clustering of their kernel similarity, and fits the motion DMPs (the hand's x, y, z as\n"
       "the teacher commanded them) and the sensory DMPs (the normalized component scores) on the same\n"
       "frame times. The skill file (JSON) holds all of it and the feedback structure (components x phases\n"
-      "x 3 weights). Figures: SKILL's folder gets <name>_fig3_1.png and <name>_fig3_2.png.",
+      "x 3 weights). Figures: SKILL's folder gets <name>_fig3_1.png and <name>_fig3_2.png.\n"
+      "A demonstration that did not run to its end (no closing line: killed; or closed by an error) is\n"
+      "refused, exit 2 naming each, unless --allow-incomplete; the ones used are listed on stderr.",
       {{"--demos", "DIR", "folder of recordings (tactus-headless teach --out DIR)"},
        {"--out", "SKILL", "skill file to write (atomically)"},
        {"--components", "K", "principal components fed back, 1 .. 8 (default 2)"},
@@ -29,6 +31,7 @@ Command skill_build_command() {
        {"--kernels", "M", "kernels per DMP, 5 .. 200 (default 50)"},
        {"--align", "true-pose|voting|none", "how frames are aligned (default true-pose: the simulator's in-hand pose; voting: the estimate of --localization-model on each first image)"},
        {"--localization-model", "MODEL", "voting model of the tool (tactus-headless localize fit --method voting), stored in the skill"},
+       {"--allow-incomplete", "", "also use demonstrations that did not run to their end (killed, or a failed write)"},
        {"--no-figures", "", "do not write the figures"},
        {"--seed", "N", "seed of the clustering (default 0)"},
        {"--json", "", "print one JSON object"}}};
@@ -59,16 +62,35 @@ Command skill_build_command() {
             o.seed = args.seed();
             std::vector<io::Recording> demos;
             std::vector<std::string> names;
+            Json used = Json::array();
+            std::string refused;
             for (const auto& f : io::recording_files(dir)) {
-              demos.push_back(io::read_recording(f));
+              io::Recording r = io::read_recording(f);
+              const std::string state = io::completeness(r);
+              // A version 1 file cannot say; refusing it would strand every older data set.
+              const bool incomplete = !io::is_complete(r) && r.version >= 2;
+              if (incomplete && !args.has("--allow-incomplete")) {
+                refused += "\n  " + f.string() + ": " + state;
+                continue;
+              }
+              used.push_back({{"file", f.string()}, {"completeness", state}});
+              demos.push_back(std::move(r));
               names.push_back(f.string());
             }
+            if (!refused.empty()) {
+              throw InputError("tactus-headless skill build: incomplete demonstrations in '" + dir.string() + "'" + refused +
+                               "\n(re-record them, remove them, or pass --allow-incomplete to use them anyway)");
+            }
+            std::string list;
+            for (const auto& u : used) list += "\n  " + u["file"].get<std::string>() + ": " + u["completeness"].get<std::string>();
+            progress("skill build: using " + std::to_string(used.size()) + " demonstrations" + list);
             tasks::SkillBuildReport report;
             const tasks::Skill skill = tasks::build_skill(demos, names, o, &report);
             io::save_skill(out, skill);
             Json j;
             j["skill"] = out.string();
             j["demonstrations"] = names.size();
+            j["demonstrations_used"] = used;
             j["frames"] = report.clusters.size();
             j["components"] = skill.components();
             Json ratio = Json::array();

@@ -67,6 +67,28 @@ class Rng {
   }
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
 
+  // The whole state, for checkpoints: a generator rebuilt by from_state() continues with exactly
+  // the draws this one would make (including a pending Box-Muller spare).
+  struct State {
+    std::uint64_t words[4]{};
+    double spare_normal = 0.0;
+    bool has_spare_normal = false;
+  };
+  [[nodiscard]] State state() const {
+    State s;
+    for (int i = 0; i < 4; ++i) s.words[i] = state_[i];
+    s.spare_normal = spare_normal_;
+    s.has_spare_normal = has_spare_normal_;
+    return s;
+  }
+  [[nodiscard]] static Rng from_state(const State& s) {
+    Rng r;
+    for (int i = 0; i < 4; ++i) r.state_[i] = s.words[i];
+    r.spare_normal_ = s.spare_normal;
+    r.has_spare_normal_ = s.has_spare_normal;
+    return r;
+  }
+
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   static std::uint64_t splitmix64(std::uint64_t& x) {

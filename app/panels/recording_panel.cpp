@@ -103,8 +103,13 @@ class RecordingPanel final : public Panel {
         ImGui::TableNextColumn();
         ImGui::Checkbox("##sel", &d.selected);
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(d.path.filename().string().c_str());
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%d frames", d.path.string().c_str(), d.frames);
+        if (d.completeness == "complete") {
+          ImGui::TextUnformatted(d.path.filename().string().c_str());
+        } else {
+          ImGui::TextColored(d.complete ? ImVec4(0.8f, 0.8f, 0.5f, 1.0f) : ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%s (%s)",
+                             d.path.filename().string().c_str(), d.complete ? "?" : "incomplete");
+        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%d frames\n%s", d.path.string().c_str(), d.frames, d.completeness.c_str());
         ImGui::TableNextColumn();
         ImGui::Text("%.1f / %.0f", d.duration_s, d.max_kpa);
         ImGui::TableNextColumn();

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -17,6 +18,11 @@ namespace tactus::io {
 namespace {
 std::string errno_text() { return std::strerror(errno); }
 }  // namespace
+
+bool injected_write_failure(const std::filesystem::path& path) {
+  const char* name = std::getenv("TACTUS_FAIL_WRITE");
+  return name != nullptr && *name != '\0' && path.filename().string().find(name) != std::string::npos;
+}
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
@@ -39,7 +45,7 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   const char* p = content.data();
   std::size_t left = content.size();
   while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
+    const ssize_t n = injected_write_failure(path) ? (errno = ENOSPC, -1) : ::write(fd, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
       const std::string why = errno_text();

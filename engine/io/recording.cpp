@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <exception>
 
 #include "algorithms/common/error.hpp"
 #include "engine/io/atomic_file.hpp"
@@ -79,7 +81,8 @@ std::string format_recording_frame(const SensorLayout& layout, const RecordedFra
 
 RecordingWriter::RecordingWriter(const std::filesystem::path& path, const RecordingHeader& header,
                                  std::chrono::milliseconds flush_interval)
-    : path_(path), layout_(header.layout), flush_interval_(flush_interval) {
+    : path_(path), layout_(header.layout), flush_interval_(flush_interval), start_s_(recording_start_s(header)),
+      last_t_s_(start_s_) {
   if (!layout_) throw std::invalid_argument("recording header needs a sensor layout");
   const auto dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   if (!std::filesystem::is_directory(dir)) {
@@ -87,15 +90,32 @@ RecordingWriter::RecordingWriter(const std::filesystem::path& path, const Record
   }
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError("cannot record to '" + path.string() + "': " + std::strerror(errno));
-  write_all(header_json(header).dump() + "\n");
+  try {
+    write_all(header_json(header).dump() + "\n");
+  } catch (...) {
+    ::close(fd_);
+    fd_ = -1;
+    ::unlink(path.c_str());  // not even the header: nothing was recorded
+    throw;
+  }
   last_flush_ = std::chrono::steady_clock::now();
 }
 
 RecordingWriter::~RecordingWriter() {
+  // Still open here means the code recording it did not reach its end (an exception unwound
+  // past the writer): say so in the file rather than leave it looking killed.
+  abandon(std::uncaught_exceptions() > 0 ? "interrupted by an error" : "closed before its end");
+}
+
+void RecordingWriter::abandon(const std::string& what) noexcept {
+  if (fd_ < 0) return;
   try {
-    close();
+    close("error: " + what);
   } catch (...) {
-    // A destructor must not throw; close() already reported through the normal path if used.
+    // The disk refused even the closing line: the file ends without one and reads as killed.
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    buffer_.clear();
   }
 }
 
@@ -103,9 +123,10 @@ void RecordingWriter::write_all(const std::string& bytes) {
   const char* p = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {
-    const ssize_t n = ::write(fd_, p, left);
+    const ssize_t n = injected_write_failure(path_) ? (errno = ENOSPC, -1) : ::write(fd_, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
+      broken_ = true;  // the file may end inside a line now: nothing more is appended to it
       throw InputError("cannot write recording '" + path_.string() + "': " + std::strerror(errno));
     }
     p += n;
@@ -117,22 +138,66 @@ void RecordingWriter::append(const RecordedFrame& frame) {
   if (fd_ < 0) throw std::logic_error("recording '" + path_.string() + "' is closed");
   buffer_ += format_recording_frame(*layout_, frame);
   ++frames_;
+  last_t_s_ = frame.sensors.t;
   if (std::chrono::steady_clock::now() - last_flush_ >= flush_interval_ || buffer_.size() > (1u << 20)) flush();
 }
 
 void RecordingWriter::flush() {
   if (fd_ < 0 || buffer_.empty()) return;
+  if (broken_) throw InputError("cannot write recording '" + path_.string() + "': an earlier write failed");
   write_all(buffer_);
   buffer_.clear();
   last_flush_ = std::chrono::steady_clock::now();
 }
 
-void RecordingWriter::close() {
+void RecordingWriter::close(const std::string& reason) {
   if (fd_ < 0) return;
-  flush();
-  ::fsync(fd_);
-  ::close(fd_);
+  if (broken_) {  // a write failed: the file stays without a closing line and reads as incomplete
+    ::close(fd_);
+    fd_ = -1;
+    buffer_.clear();
+    return;
+  }
+  Json end;
+  end["end"] = {{"frames", frames_}, {"duration_s", frames_ > 0 ? last_t_s_ - start_s_ : 0.0}, {"reason", reason}};
+  buffer_ += end.dump() + "\n";
+  const int fd = fd_;
+  try {
+    flush();
+  } catch (...) {
+    ::close(fd);
+    fd_ = -1;
+    buffer_.clear();
+    throw;
+  }
   fd_ = -1;
+  const bool synced = ::fsync(fd) == 0;
+  const std::string why = synced ? "" : std::strerror(errno);
+  const bool closed = ::close(fd) == 0;
+  if (!synced || !closed) {
+    throw InputError("cannot write recording '" + path_.string() + "': " + (synced ? std::strerror(errno) : why));
+  }
+}
+
+double recording_start_s(const RecordingHeader& header) {
+  const auto it = header.info.find("start_time_s");
+  return it == header.info.end() ? 0.0 : it->second;
+}
+
+double recorded_duration_s(const Recording& r) {
+  return r.frames.empty() ? 0.0 : r.frames.back().sensors.t - recording_start_s(r.header);
+}
+
+bool is_complete(const Recording& r) {
+  return r.end && (r.end->reason == "finished" || r.end->reason == "stopped");
+}
+
+std::string completeness(const Recording& r) {
+  if (is_complete(r)) return "complete";
+  if (!r.end && r.version < 2) return "no closing line: completeness unknown";
+  char span[96];
+  std::snprintf(span, sizeof span, " after %zu frames, %.2f s", r.frames.size(), recorded_duration_s(r));
+  return "incomplete: " + (r.end ? r.end->reason : std::string("killed")) + span;
 }
 
 Recording parse_recording(const std::string& text, const std::string& source) {
@@ -160,7 +225,13 @@ Recording parse_recording(const std::string& text, const std::string& source) {
       throw InputError(where + ": not valid JSON: " + e.what());
     }
     if (!have_header) {
-      jf::require_format(j, kRecordingFormat, kRecordingVersion, where);
+      const std::string got = jf::text(jf::member(j, "format", where), where + ": format");
+      if (got != kRecordingFormat) throw InputError(where + ": format is '" + got + "'; expected '" + kRecordingFormat + "'");
+      rec.version = static_cast<int>(jf::integer(jf::member(j, "version", where), 0, 1000000, where + ": version"));
+      if (rec.version < kRecordingOldestVersion || rec.version > kRecordingVersion) {
+        throw InputError(where + ": version " + std::to_string(rec.version) + " is not supported; this build reads versions " +
+                         std::to_string(kRecordingOldestVersion) + " to " + std::to_string(kRecordingVersion));
+      }
       RecordingHeader& h = rec.header;
       h.task = jf::text(jf::member(j, "task", where), where + ": field 'task'");
       h.scene = jf::text(jf::member(j, "scene", where), where + ": field 'scene'");
@@ -177,6 +248,22 @@ Recording parse_recording(const std::string& text, const std::string& source) {
         for (const auto& [k, v] : j["info"].items()) h.info[k] = jf::finite_number(v, where + ": field 'info." + k + "'");
       }
       have_header = true;
+      continue;
+    }
+    if (rec.end) throw InputError(where + ": a line after the closing line (\"end\"); the closing line must be the last");
+    if (rec.version >= 2 && j.is_object() && j.contains("end")) {
+      const std::string at = where + ": field 'end'";
+      const Json& e = j["end"];
+      jf::require_object(e, at);
+      RecordingEnd end;
+      end.frames = jf::integer(jf::member(e, "frames", at), 0, INT64_MAX, at + ".frames");
+      end.duration_s = jf::finite_number(jf::member(e, "duration_s", at), at + ".duration_s");
+      end.reason = jf::text(jf::member(e, "reason", at), at + ".reason");
+      if (end.frames != static_cast<long long>(rec.frames.size())) {
+        throw InputError(at + ": says " + std::to_string(end.frames) + " frames but the file holds " +
+                         std::to_string(rec.frames.size()));
+      }
+      rec.end = std::move(end);
       continue;
     }
     const auto& layout = *rec.header.layout;

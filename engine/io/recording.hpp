@@ -13,7 +13,9 @@
 //            "object_in_hand": {"x_cm", "y_cm", "angle_deg"} | null, "opening_m": m,
 //            "accel_g": [[x,y,z], [x,y,z]], "normal_force_n": [f0, f1],
 //            "pressure_kpa": [pad 0 rows x cols, pad 1 ...], "adc": [...]}
-// A last line cut short by a kill is ignored by the reader (and reported as `truncated`).
+//   last line (version 2 on): {"end": {"frames": N, "duration_s": S, "reason": "finished" | "stopped" | "error: ..."}}
+// A last line cut short by a kill is ignored by the reader (and reported as `truncated`). Without
+// the closing line a version 2 recording was killed (or lost its end); version 1 files never had one.
 #include <Eigen/Geometry>
 #include <chrono>
 #include <cstdint>
@@ -29,7 +31,8 @@
 namespace tactus::io {
 
 inline constexpr const char* kRecordingFormat = "tactus.recording";
-inline constexpr int kRecordingVersion = 1;
+inline constexpr int kRecordingVersion = 2;  // 2: the closing line
+inline constexpr int kRecordingOldestVersion = 1;
 
 struct RecordingHeader {
   std::string task;    // "scrape", "push", "pull", "free", ...
@@ -50,11 +53,34 @@ struct RecordedFrame {
   std::optional<scene::InHandPose> object_in_hand;            // simulator's ground truth
 };
 
+// Why a recording ended, as its closing line says. `reason` is "finished" (the script or action
+// ran to its end), "stopped" (a person ended the take) or "error: WHAT" (the writer gave up).
+struct RecordingEnd {
+  long long frames = 0;
+  double duration_s = 0.0;  // last frame's time minus the start (info.start_time_s, else 0)
+  std::string reason;
+};
+
 struct Recording {
   RecordingHeader header;
+  int version = kRecordingVersion;
   std::vector<RecordedFrame> frames;
-  bool truncated = false;  // the file ended inside a line (killed while writing)
+  bool truncated = false;           // the file ended inside a line (killed while writing)
+  std::optional<RecordingEnd> end;  // the closing line; absent when killed, or in a version 1 file
 };
+
+// The recording's clock at its start: the header's info.start_time_s (the studio's takes start at
+// the simulation's time), else 0.
+double recording_start_s(const RecordingHeader& header);
+// Last frame's time minus the start; 0 for a recording without frames.
+double recorded_duration_s(const Recording& recording);
+
+// True when the closing line says the recording ran to its end ("finished" or "stopped").
+bool is_complete(const Recording& recording);
+// What a user is told: "complete"; "incomplete: killed after N frames, S s" (no closing line);
+// "incomplete: error: WHAT after N frames, S s" (the writer failed); or, for version 1 files,
+// "no closing line: completeness unknown". S has two decimals.
+std::string completeness(const Recording& recording);
 
 // Streams a recording. The header is on disk when the constructor returns; frames are written
 // through to the kernel at least every `flush_interval` of wall time (and on close), so killing
@@ -69,7 +95,13 @@ class RecordingWriter {
 
   void append(const RecordedFrame& frame);
   void flush();
-  void close();  // flushes and fsyncs; further appends are errors
+  // Writes the closing line with `reason` ("finished", "stopped", "error: ..."), flushes and
+  // fsyncs; further appends are errors. The destructor of a writer still open closes it with
+  // "error: ..." (an exception unwound past it), so only a kill leaves no closing line.
+  void close(const std::string& reason = "finished");
+  // Closes with reason "error: WHAT" without throwing. After a failed write nothing more is
+  // written (the file may end inside a line): it keeps no closing line and reads as killed.
+  void abandon(const std::string& what) noexcept;
   [[nodiscard]] long long frames_written() const { return frames_; }
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 
@@ -83,6 +115,9 @@ class RecordingWriter {
   std::chrono::steady_clock::time_point last_flush_;
   std::chrono::milliseconds flush_interval_;
   long long frames_ = 0;
+  double start_s_ = 0.0;
+  double last_t_s_ = 0.0;
+  bool broken_ = false;  // a write failed
 };
 
 std::string format_recording_frame(const SensorLayout& layout, const RecordedFrame& frame);

@@ -103,14 +103,48 @@ LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, co
   const EpisodeRunner runner(skill, scene, o.episode);
   const int n = skill.feedback_size();
   LearnResult result;
-  result.sets.resize(static_cast<std::size_t>(o.updates + 1));
-  for (int s = 0; s <= o.updates; ++s) result.sets[static_cast<std::size_t>(s)].set = s;
   std::vector<double> zero_means;
-  for (int run = 0; run < o.runs; ++run) {
-    learning::GaussianPolicy policy = learning::GaussianPolicy::isotropic(Eigen::VectorXd::Zero(n), o.initial_sigma);
-    Rng rng = Rng(seed).split(0xF00D + static_cast<std::uint64_t>(run));
-    if (o.on_policy) o.on_policy(run, 0, policy.mean());
-    for (int set = 0; set <= o.updates; ++set) {
+  int first_run = 0, first_set = 0;
+  if (o.resume != nullptr) {
+    const LearnState& st = *o.resume;
+    if (st.run < 0 || st.run > o.runs || st.set < 0 || st.set > o.updates + 1 ||
+        st.partial.sets.size() != static_cast<std::size_t>(o.updates + 1) ||
+        st.partial.final_mean.size() != static_cast<std::size_t>(st.run) || st.zero_means.size() != static_cast<std::size_t>(st.run) ||
+        (st.set > 0 && (st.policy_mean.size() != n || st.policy_cov.rows() != n || st.policy_cov.cols() != n))) {
+      throw InputError("learn: the checkpoint does not fit these settings (run " + std::to_string(st.run) + ", set " +
+                       std::to_string(st.set) + ", " + std::to_string(n) + " weights)");
+    }
+    result = st.partial;
+    zero_means = st.zero_means;
+    first_run = st.run;
+    first_set = st.set;
+  } else {
+    result.sets.resize(static_cast<std::size_t>(o.updates + 1));
+    for (int s = 0; s <= o.updates; ++s) result.sets[static_cast<std::size_t>(s)].set = s;
+  }
+  const double wall_before = result.wall_s;  // spent by the runs this one resumes
+  const auto checkpoint = [&](int run, int set, const learning::GaussianPolicy* policy, const Rng* rng) {
+    if (!o.on_checkpoint) return;
+    LearnState st;
+    st.run = run;
+    st.set = set;
+    if (policy != nullptr) {
+      st.policy_mean = policy->mean();
+      st.policy_cov = policy->cov();
+      st.rng = rng->state();
+    }
+    st.partial = result;
+    st.partial.wall_s = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    st.zero_means = zero_means;
+    o.on_checkpoint(st);
+  };
+  for (int run = first_run; run < o.runs; ++run) {
+    const bool resumed = run == first_run && first_set > 0;
+    learning::GaussianPolicy policy = resumed ? learning::GaussianPolicy(o.resume->policy_mean, o.resume->policy_cov)
+                                              : learning::GaussianPolicy::isotropic(Eigen::VectorXd::Zero(n), o.initial_sigma);
+    Rng rng = resumed ? Rng::from_state(o.resume->rng) : Rng(seed).split(0xF00D + static_cast<std::uint64_t>(run));
+    if (o.on_policy) o.on_policy(run, resumed ? first_set : 0, policy.mean());
+    for (int set = resumed ? first_set : 0; set <= o.updates; ++set) {
       const Eigen::MatrixXd thetas = policy.sample(o.episodes, rng);
       std::vector<std::uint64_t> seeds;
       for (int e = 0; e < o.episodes; ++e) seeds.push_back(episode_seed(seed, run, set, e));
@@ -132,6 +166,7 @@ LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, co
         policy = up.policy();
         if (o.on_policy) o.on_policy(run, set + 1, policy.mean());
       }
+      checkpoint(run, set + 1, &policy, &rng);
       if (progress) progress(run, set, stats);
     }
     result.final_mean.push_back(policy.mean());
@@ -142,6 +177,7 @@ LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, co
     const std::string which = "run " + std::to_string(run + 1) + ", zero-feedback baseline";
     zero_means.push_back(set_rewards(zero, which, kBaselineAdvice).mean());
     result.episodes_run += o.episodes;
+    checkpoint(run + 1, 0, nullptr, nullptr);
   }
   for (auto& s : result.sets) mean_and_error(s.run_mean, s.mean, s.standard_error);
   mean_and_error(zero_means, result.zero_feedback_mean, result.zero_feedback_standard_error);
@@ -158,7 +194,7 @@ LearnResult learn_feedback(const Skill& skill, const scene::SceneSpec& scene, co
       result.final_standard_error[i] = std::sqrt(var / (runs - 1) / runs);
     }
   }
-  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.wall_s = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
 

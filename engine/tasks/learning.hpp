@@ -15,10 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/common/rng.hpp"
 #include "algorithms/learning/gaussian_policy.hpp"
 #include "engine/tasks/episode.hpp"
 
 namespace tactus::tasks {
+
+struct LearnState;
 
 struct LearnOptions {
   int updates = 6;           // policy updates; sets of episodes = updates, plus one evaluation set of the final policy
@@ -33,6 +36,11 @@ struct LearnOptions {
   const std::atomic<bool>* cancel = nullptr;
   // Called with the policy mean before the first set of every run and after every update.
   std::function<void(int run, int set, const Eigen::VectorXd& policy_mean)> on_policy;
+  // Checkpoints (`learn --resume`): continue from `resume` (a state on_checkpoint gave) instead of
+  // the start; on_checkpoint is called after every set and every run's baseline with the state to
+  // continue from. A resumed learning gives the same bytes as one never interrupted.
+  const LearnState* resume = nullptr;
+  std::function<void(const LearnState&)> on_checkpoint;
 };
 
 struct LearnCancelled : std::runtime_error {
@@ -58,6 +66,17 @@ struct LearnResult {
   long long episodes_run = 0;
   double simulated_s = 0.0;
   double wall_s = 0.0;
+};
+
+// Where a learning stands between two sets: enough to continue it bit for bit.
+struct LearnState {
+  int run = 0;  // the run in progress
+  int set = 0;  // its next set; 0: the run starts afresh; updates + 1: its zero-feedback baseline is next
+  Eigen::VectorXd policy_mean;  // the run's policy now (unused when set is 0)
+  Eigen::MatrixXd policy_cov;
+  Rng::State rng;               // the run's sampling generator now (unused when set is 0)
+  LearnResult partial;          // what the finished sets and runs gave; wall_s: time spent so far
+  std::vector<double> zero_means;  // baseline mean reward of each finished run
 };
 
 using LearnProgress = std::function<void(int run, int set, const SetStats& partial)>;

@@ -94,6 +94,11 @@ TEST(RecordingKill, TeachKilledWhileRecordingKeepsEveryFlushedFrame) {
     EXPECT_FALSE(done.truncated) << names[i];
     EXPECT_EQ(done.header.task, "scrape");
     EXPECT_GT(done.frames.size(), 100u) << names[i];
+    EXPECT_EQ(io::completeness(done), "complete") << names[i];
+    ASSERT_TRUE(done.end) << names[i];
+    EXPECT_EQ(done.end->reason, "finished");
+    EXPECT_EQ(done.end->frames, static_cast<long long>(done.frames.size()));
+    EXPECT_NEAR(done.end->duration_s, done.frames.back().sensors.t, 1e-12);
     expect_consecutive(done, names[i]);
   }
 
@@ -105,6 +110,12 @@ TEST(RecordingKill, TeachKilledWhileRecordingKeepsEveryFlushedFrame) {
   if (last == second) EXPECT_GE(static_cast<long>(b.frames.size()), seen_second);
   EXPECT_EQ(static_cast<long>(b.frames.size()), count_lines(text) - 1);  // every complete line is a frame
   EXPECT_EQ(b.truncated, !text.empty() && text.back() != '\n');
+  // No closing line: the readers say it was killed, and how far it got.
+  EXPECT_FALSE(b.end);
+  char expected_state[96];
+  std::snprintf(expected_state, sizeof expected_state, "incomplete: killed after %zu frames, %.2f s", b.frames.size(),
+                b.frames.empty() ? 0.0 : b.frames.back().sensors.t);
+  EXPECT_EQ(io::completeness(b), expected_state);
   expect_consecutive(b, names.back());
   if (!b.frames.empty()) EXPECT_NEAR(b.frames.front().sensors.t, a.frames.front().sensors.t, 1e-9);  // both start at the first sample
   fs::remove_all(dir.parent_path());
@@ -132,17 +143,30 @@ TEST(RecordingKill, EveryCutOfTheLastLineReadsAsTheFramesBeforeIt) {
     }
   }
   const std::string full = slurp(path);
-  const std::size_t last_start = full.rfind('\n', full.size() - 2) + 1;
-  const std::size_t last_end = full.size() - 1;  // the last '\n'
-  for (std::size_t cut = last_start + 1; cut < last_end; ++cut) {
+  // The closing line is the last: cut anywhere in it, the three frames stay and the end is gone.
+  const std::size_t end_start = full.rfind('\n', full.size() - 2) + 1;
+  ASSERT_EQ(full.compare(end_start, 8, "{\"end\": "), 0) << full.substr(end_start);
+  for (std::size_t cut = end_start + 1; cut < full.size() - 1; ++cut) {
     const io::Recording r = io::parse_recording(full.substr(0, cut), "r.jsonl");
+    ASSERT_TRUE(r.truncated) << "cut at " << cut;
+    ASSERT_EQ(r.frames.size(), 3u) << "cut at " << cut;
+    ASSERT_FALSE(r.end) << "cut at " << cut;
+    ASSERT_EQ(io::completeness(r), "incomplete: killed after 3 frames, 0.06 s") << "cut at " << cut;
+  }
+  // Cut in the last frame's line: the frames before it.
+  const std::string frames = full.substr(0, end_start);
+  const std::size_t last_start = frames.rfind('\n', frames.size() - 2) + 1;
+  const std::size_t last_end = frames.size() - 1;  // the last '\n'
+  for (std::size_t cut = last_start + 1; cut < last_end; ++cut) {
+    const io::Recording r = io::parse_recording(frames.substr(0, cut), "r.jsonl");
     ASSERT_TRUE(r.truncated) << "cut at " << cut;
     ASSERT_EQ(r.frames.size(), 2u) << "cut at " << cut;
     EXPECT_DOUBLE_EQ(r.frames.back().sensors.t, 0.04);
   }
-  const io::Recording whole = io::parse_recording(full.substr(0, last_end), "r.jsonl");  // only the '\n' is missing
+  const io::Recording whole = io::parse_recording(full.substr(0, full.size() - 1), "r.jsonl");  // only the '\n' is missing
   EXPECT_FALSE(whole.truncated);
   EXPECT_EQ(whole.frames.size(), 3u);
+  EXPECT_EQ(io::completeness(whole), "complete");
   // A bad line in the middle is an error naming the file and line, not a truncation.
   std::string middle = full;
   middle.insert(last_start - 1, "\n{\"t\": 0.07");

@@ -1,6 +1,6 @@
 // Determinism of learning as a user sees it (issue 10, docs/hardening.md "Determinism"): the files
-// `tactus-headless learn --out DIR` writes are the same bytes when the same learning run is made
-// twice, and on 1 or 2 threads; another seed gives other bytes (so the comparison can fail).
+// `tactus-headless learn --out DIR` writes (all but timing.json, the wall clock) are the same bytes
+// when the same learning run is made twice, and on 1 or 2 threads; another seed gives other bytes (so the comparison can fail).
 // The in-memory counterpart on 1 and 2 threads is Scraping.LearningGivesTheSameBytesOnOneOrTwoThreads
 // (tests/engine/scraping).
 #include <gtest/gtest.h>
@@ -27,8 +27,7 @@ fs::path scratch() {
 
 test::CliResult run(const std::vector<std::string>& args) { return test::run_headless(args, scratch()); }
 
-// The lines of learning_<scene>.json that measure the wall clock (docs/scraping.md): the only bytes
-// of a learn output that may differ between identical runs.
+// A line that measures the wall clock (docs/scraping.md): such lines belong in timing.json only.
 bool is_wall_clock_line(const std::string& line) {
   for (const char* key : {"\"wall_s\":", "\"episodes_per_s\":", "\"real_time_factor\":"}) {
     if (line.find(key) != std::string::npos) return true;
@@ -36,23 +35,17 @@ bool is_wall_clock_line(const std::string& line) {
   return false;
 }
 
-// Every file of a learn --out folder, by name, with the wall-clock lines of the JSON report taken out
-// (and counted in `wall_clock_lines`).
+// Every file of a learn --out folder but timing.json (the wall clock, the only file that may differ
+// between identical runs), by name; wall-clock lines found in the others are counted in `wall_clock_lines`.
 std::map<std::string, std::string> outputs(const fs::path& dir, int* wall_clock_lines = nullptr) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::directory_iterator(dir)) {
-    std::string bytes = test::read_all(e.path());
-    if (e.path().extension() == ".json") {
+    if (e.path().filename() == "timing.json") continue;
+    const std::string bytes = test::read_all(e.path());
+    if (e.path().extension() == ".json" && wall_clock_lines != nullptr) {
       std::istringstream in(bytes);
-      std::string line, kept;
-      while (std::getline(in, line)) {
-        if (is_wall_clock_line(line)) {
-          if (wall_clock_lines != nullptr) ++*wall_clock_lines;
-          continue;
-        }
-        kept += line + '\n';
-      }
-      bytes = kept;
+      std::string line;
+      while (std::getline(in, line)) *wall_clock_lines += is_wall_clock_line(line) ? 1 : 0;
     }
     files[e.path().filename().string()] = bytes;
   }
@@ -83,7 +76,11 @@ TEST(LearnDeterminism, SameRunTwiceAndOnOneOrTwoThreadsWritesTheSameBytesAnother
     ASSERT_EQ(first.count(name), 1u) << name;
     EXPECT_GT(first.at(name).size(), 100u) << name;
   }
-  EXPECT_EQ(wall_clock_lines, 3) << "the report's wall-clock fields are the only lines left out";
+  EXPECT_EQ(wall_clock_lines, 0) << "wall-clock fields outside timing.json";
+  const std::string timing = test::read_all(scratch() / "first" / "timing.json");
+  for (const char* key : {"\"wall_s\":", "\"episodes_per_s\":", "\"real_time_factor\":"}) {
+    EXPECT_NE(timing.find(key), std::string::npos) << key << " missing from timing.json:\n" << timing;
+  }
   ASSERT_EQ(first.size(), again.size());
   ASSERT_EQ(first.size(), two_threads.size());
   for (const auto& [name, bytes] : first) {
