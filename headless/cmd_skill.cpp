@@ -22,7 +22,9 @@ Command skill_build_command() {
       "spectral clustering of their kernel similarity, and fits the motion DMPs (the hand's x, y, z as\n"
       "the teacher commanded them) and the sensory DMPs (the normalized component scores) on the same\n"
       "frame times. The skill file (JSON) holds all of it and the feedback structure (components x phases\n"
-      "x 3 weights). Figures: SKILL's folder gets <name>_fig3_1.png and <name>_fig3_2.png.",
+      "x 3 weights). Figures: SKILL's folder gets <name>_fig3_1.png and <name>_fig3_2.png.\n"
+      "A demonstration that did not run to its end (no closing line: killed; or closed by an error) is\n"
+      "refused, exit 2 naming each, unless --allow-incomplete; the ones used are listed on stderr.",
       {{"--demos", "DIR", "folder of recordings (tactus-headless teach --out DIR)"},
        {"--out", "SKILL", "skill file to write (atomically)"},
        {"--components", "K", "principal components fed back, 1 .. 8 (default 2)"},
@@ -30,6 +32,7 @@ Command skill_build_command() {
        {"--kernels", "M", "kernels per DMP, 5 .. 200 (default 50)"},
        {"--align", "true-pose|voting|none", "how frames are aligned (default true-pose: the simulator's in-hand pose; voting: the estimate of --localization-model on each first image)"},
        {"--localization-model", "MODEL", "voting model of the tool (tactus-headless localize fit --method voting), stored in the skill"},
+       {"--allow-incomplete", "", "also use demonstrations that did not run to their end (killed, or a failed write)"},
        {"--no-figures", "", "do not write the figures"},
        {"--seed", "N", "seed of the clustering (default 0)"},
        {"--json", "", "print one JSON object"}}};
@@ -58,12 +61,12 @@ Command skill_build_command() {
               throw InputError("tactus-headless skill build: --localization-model is used by --align voting only");
             }
             o.seed = args.seed();
-            std::vector<io::Recording> demos;
-            std::vector<std::string> names;
-            for (const auto& f : io::recording_files(dir)) {
-              demos.push_back(io::read_recording(f));
-              names.push_back(f.string());
-            }
+            const auto picked = report::read_demonstrations(dir, args.has("--allow-incomplete"), "tactus-headless skill build");
+            const std::vector<io::Recording>& demos = picked.recordings;
+            const std::vector<std::string>& names = picked.names;
+            std::string list;
+            for (std::size_t d = 0; d < demos.size(); ++d) list += "\n  " + names[d] + ": " + io::completeness(demos[d]);
+            progress("skill build: using " + std::to_string(demos.size()) + " demonstrations" + list);
             tasks::SkillBuildReport report;
             const tasks::Skill skill = tasks::build_skill(demos, names, o, &report);
             io::save_skill(out, skill);

@@ -51,10 +51,14 @@ Json learn_json(const std::string& scene, const tasks::Skill& skill, const tasks
   j["final_weights_per_run"] = runs;
   j["episodes"] = r.episodes_run;
   j["simulated_s"] = r.simulated_s;
-  j["wall_s"] = r.wall_s;
-  j["episodes_per_s"] = r.wall_s > 0 ? static_cast<double>(r.episodes_run) / r.wall_s : 0.0;
-  j["real_time_factor"] = r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0;
   return j;
+}
+
+Json learning_timing_json(const std::string& scene, const tasks::LearnResult& r) {
+  return {{"scene", scene},
+          {"wall_s", r.wall_s},
+          {"episodes_per_s", r.wall_s > 0 ? static_cast<double>(r.episodes_run) / r.wall_s : 0.0},
+          {"real_time_factor", r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0}};
 }
 
 void write_learning_files(const std::filesystem::path& dir, const std::string& scene, const tasks::Skill& skill,

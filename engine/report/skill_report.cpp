@@ -3,10 +3,32 @@
 #include <cmath>
 
 #include "algorithms/common/angles.hpp"
+#include "algorithms/common/error.hpp"
 
 namespace tactus::report {
 
 using Json = nlohmann::ordered_json;
+
+Demonstrations read_demonstrations(const std::filesystem::path& dir, bool allow_incomplete, const std::string& who) {
+  Demonstrations out;
+  std::string refused;
+  for (const auto& f : io::recording_files(dir)) {
+    io::Recording r = io::read_recording(f);
+    // A version 1 file cannot say; refusing it would strand every older data set.
+    const bool incomplete = !io::is_complete(r) && r.version >= 2;
+    if (incomplete && !allow_incomplete) {
+      refused += "\n  " + f.string() + ": " + io::completeness(r);
+      continue;
+    }
+    out.recordings.push_back(std::move(r));
+    out.names.push_back(f.string());
+  }
+  if (!refused.empty()) {
+    throw InputError(who + ": incomplete demonstrations in '" + dir.string() + "'" + refused +
+                     "\n(re-record them, remove them, or pass --allow-incomplete to use them anyway)");
+  }
+  return out;
+}
 
 Json skill_build_json(const std::filesystem::path& out, const std::vector<std::string>& names,
                       const std::vector<io::Recording>& demos, const tasks::Skill& skill,
@@ -14,6 +36,9 @@ Json skill_build_json(const std::filesystem::path& out, const std::vector<std::s
   Json j;
   j["skill"] = out.string();
   j["demonstrations"] = names.size();
+  Json used = Json::array();
+  for (std::size_t d = 0; d < demos.size(); ++d) used.push_back({{"file", names[d]}, {"completeness", io::completeness(demos[d])}});
+  j["demonstrations_used"] = used;
   j["frames"] = build.clusters.size();
   j["components"] = skill.components();
   Json ratio = Json::array();

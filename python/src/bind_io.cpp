@@ -64,6 +64,18 @@ py::dict recording_dict(const io::Recording& rec) {
   out["header"] = header;
   out["layout"] = PyLayout{h.layout};
   out["truncated"] = rec.truncated;
+  out["version"] = rec.version;
+  out["complete"] = io::is_complete(rec);
+  out["completeness"] = io::completeness(rec);
+  if (rec.end) {
+    py::dict end;
+    end["frames"] = rec.end->frames;
+    end["duration_s"] = rec.end->duration_s;
+    end["reason"] = rec.end->reason;
+    out["end"] = end;
+  } else {
+    out["end"] = py::none();
+  }
   Eigen::VectorXd t(static_cast<Eigen::Index>(n)), opening(static_cast<Eigen::Index>(n));
   Eigen::MatrixXd hand_p(static_cast<Eigen::Index>(n), 3), hand_q(static_cast<Eigen::Index>(n), 4);
   Eigen::MatrixXd target_p(static_cast<Eigen::Index>(n), 3), target_q(static_cast<Eigen::Index>(n), 4);

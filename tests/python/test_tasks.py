@@ -34,7 +34,28 @@ def test_read_recording_matches_the_file(demos):
     np.testing.assert_array_equal(df["p1_r3_c4"], rec.pressure_kpa[:, 1, 3, 4])
     np.testing.assert_array_equal(df[["hand_x_m", "hand_y_m", "hand_z_m"]].to_numpy(), rec.hand_position_m)
     assert not rec.truncated
-    assert rec.completeness in ("complete", "no closing line: completeness unknown")
+    assert rec.complete and rec.completeness == "complete" and rec.end["frames"] == len(frames)
+
+
+def test_killed_recording_reads_as_incomplete_and_skill_build_refuses_it(demos, tmp_path):
+    # A recording cut inside a line after its 20th frame, as a kill leaves it (no closing line).
+    src = sorted(demos.glob("*.jsonl"))[0]
+    lines = src.read_text().splitlines(keepends=True)
+    cut = tmp_path / "killed"
+    cut.mkdir()
+    for f in sorted(demos.glob("*.jsonl"))[1:]:
+        shutil.copy(f, cut / f.name)
+    (cut / src.name).write_text("".join(lines[:21]) + lines[21][:30])
+    rec = tactus.io.read_recording(cut / src.name)
+    assert rec.truncated and not rec.complete and rec.end is None and len(rec) == 20
+    assert rec.completeness.startswith("incomplete: killed after 20 frames")
+    cli = cli_error("skill", "build", "--demos", cut, "--out", tmp_path / "s.json", "--no-figures")
+    with pytest.raises(ValueError) as e:
+        tactus.skill.build(cut, tmp_path / "s.json", figures=False)
+    assert str(e.value).split(": ", 1)[1] == cli.split(": ", 1)[1]  # the same list of refused files
+    assert not (tmp_path / "s.json").exists()
+    r = tactus.skill.build(cut, tmp_path / "s.json", figures=False, allow_incomplete=True)
+    assert r["demonstrations"] == 3 and r["demonstrations_used"][0]["completeness"] == rec.completeness
 
 
 def test_read_recording_bad_file(tmp_path):
@@ -70,17 +91,14 @@ def test_learn_equals_cli_and_calls_back(demos, tmp_path):
     calls = []
     py = tactus.learn(skill, "scrape-elevated", out=tmp_path / "py",
                       progress=lambda *a: calls.append(a), **args)
-    speed = ("wall_s", "episodes_per_s", "real_time_factor")
-    for task in cli["tasks"] + py["tasks"]:
-        for k in speed:
-            task.pop(k)
-    for k in ("figure",):
+    for k in ("figure", "timing"):  # timing: the wall clock, different in every run
         cli.pop(k), py.pop(k)
     assert py == cli
     assert [c[:3] for c in calls] == [("scrape-elevated", 0, 0), ("scrape-elevated", 0, 1)]
-    for name in ("rewards_scrape-elevated.csv", "skill_scrape-elevated.json"):
+    for name in ("learning_scrape-elevated.json", "rewards_scrape-elevated.csv", "skill_scrape-elevated.json"):
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
     assert (tmp_path / "py" / "fig4_4.png").stat().st_size > 1000
+    assert json.loads((tmp_path / "py" / "timing.json").read_text())["tasks"][0]["scene"] == "scrape-elevated"
 
     def boom(*a):
         raise RuntimeError("stop here")
