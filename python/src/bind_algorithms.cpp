@@ -10,6 +10,7 @@
 
 #include "algorithms/common/error.hpp"
 #include "algorithms/common/rng.hpp"
+#include "algorithms/dmp/coupled_dmp.hpp"
 #include "algorithms/dmp/dmp_fit.hpp"
 #include "algorithms/dmp/dmp_rollout.hpp"
 #include "algorithms/learning/reps.hpp"
@@ -95,6 +96,26 @@ dmp::Trajectory rollout_like_cli(const dmp::Dmp& d, const std::optional<Eigen::V
   return dmp::rollout(d, d.execution(start, goal, tau), dt, duration);
 }
 
+// tactus.dmp.CoupledDmp: a motion DMP, a sensory DMP (the desired sensation on the same phase) and
+// the feedback coupling, stepped one control step at a time with the sensed values.
+struct PyCoupled {
+  dmp::CoupledDmp dmp;
+  std::optional<dmp::CoupledDmpState> state;
+};
+
+py::dict coupled_state_dict(const dmp::CoupledDmpState& s) {
+  py::dict d;
+  d["t"] = s.t_s;
+  d["phase"] = s.z;
+  d["position"] = s.position;
+  d["velocity"] = s.velocity;
+  d["acceleration"] = s.acceleration;
+  d["feedback_forcing"] = s.feedback_forcing;
+  d["desired_sensation"] = s.desired_sensation;
+  d["desired_sensation_rate"] = s.desired_sensation_rate;
+  return d;
+}
+
 py::dict reps_update_dict(const learning::RepsUpdate& u) {
   py::dict out;
   out["eta"] = u.eta;
@@ -141,6 +162,66 @@ void bind_algorithms(py::module_& m) {
       .def_static(
           "from_json", [](const std::string& text) { return io::dmp_from_json(nlohmann::ordered_json::parse(text), "Dmp"); },
           py::arg("text"));
+
+  py::class_<PyCoupled>(dmpm, "CoupledDmp",
+                        "A motion DMP coupled to a sensory DMP (the desired sensation on the same phase) through\n"
+                        "phase-wise feedback weights, as a skill runs it: forcing f_m += sum_j w(z) (y_j - y_bar_j).")
+      .def(py::init([](const dmp::Dmp& motion, const dmp::Dmp& sensory) {
+             if (motion.kernels() != sensory.kernels()) {
+               value_error("tactus.dmp.CoupledDmp: the motion DMP has " + std::to_string(motion.kernels()) +
+                           " kernels, the sensory DMP " + std::to_string(sensory.kernels()) + "; they share one phase and basis");
+             }
+             return PyCoupled{dmp::CoupledDmp(motion, sensory, dmp::FeedbackWeights(motion.kernels(), sensory.dims(), motion.dims())),
+                              std::nullopt};
+           }),
+           py::arg("motion"), py::arg("sensory"), "Zero feedback until set_phase_weights.")
+      .def_property_readonly("motion_dims", [](const PyCoupled& c) { return c.dmp.motion_dims(); })
+      .def_property_readonly("sensed_dims", [](const PyCoupled& c) { return c.dmp.sensed_dims(); })
+      .def(
+          "set_phase_weights",
+          [](PyCoupled& c, const py::object& theta, const std::vector<int>& phase_of_kernel, int phases) {
+            const std::string where = "tactus.dmp.CoupledDmp.set_phase_weights";
+            checked_integer(where, "phases", phases, 1, 1000);
+            if (static_cast<Eigen::Index>(phase_of_kernel.size()) != c.dmp.motion().kernels()) {
+              value_error(where + ": phase_of_kernel: " + std::to_string(phase_of_kernel.size()) + " entries; the DMPs have " +
+                          std::to_string(c.dmp.motion().kernels()) + " kernels");
+            }
+            for (int p : phase_of_kernel) {
+              if (p < -1 || p >= phases) value_error(where + ": phase_of_kernel: " + std::to_string(p) + " is not -1 .. phases - 1");
+            }
+            const Eigen::Index n = dmp::FeedbackWeights::phase_weight_count(c.dmp.sensed_dims(), c.dmp.motion_dims(), phases);
+            c.dmp.set_phase_weights(vector_arg(theta, where + ": theta", n), dmp::PhaseMap(phase_of_kernel, phases));
+          },
+          py::arg("theta"), py::arg("phase_of_kernel"), py::arg("phases"),
+          "Feedback weights per (motion dim, sensed dim, phase), index (m * sensed_dims + j) * phases + s, on\n"
+          "the kernels of each phase (phase_of_kernel[i]: the phase of kernel i, -1 for none).")
+      .def(
+          "start",
+          [](PyCoupled& c, double dt, std::optional<Eigen::VectorXd> start, std::optional<Eigen::VectorXd> goal,
+             std::optional<double> tau) {
+            const std::string where = "tactus.dmp.CoupledDmp.start";
+            const dmp::Dmp& m = c.dmp.motion();
+            const Eigen::VectorXd s0 = start ? vector_arg(py::cast(*start), where + ": start", m.dims()) : m.demo_start();
+            const Eigen::VectorXd g = goal ? vector_arg(py::cast(*goal), where + ": goal", m.dims()) : m.demo_goal();
+            const double t = checked_number(where, "tau", tau.value_or(m.demo_tau()), 1e-6, 1e6);
+            checked_number(where, "dt", dt, 1e-6, 1.0);
+            if (dt > dmp::max_stable_step_s(m.gains(), t)) {
+              value_error(where + ": dt: " + io::format_number(dt) + " s is too large for tau " + io::format_number(t) +
+                          "; allowed: at most " + io::format_number(dmp::max_stable_step_s(m.gains(), t)) + " s");
+            }
+            c.state = c.dmp.start(m.execution(s0, g, t), dt);
+            return coupled_state_dict(*c.state);
+          },
+          py::arg("dt"), py::arg("start") = py::none(), py::arg("goal") = py::none(), py::arg("tau") = py::none(),
+          "Starts a run (motion from start to goal at tau; the sensory DMP as demonstrated): the first state.")
+      .def(
+          "step",
+          [](PyCoupled& c, const py::object& sensed) {
+            if (!c.state) value_error("tactus.dmp.CoupledDmp.step: call start() first");
+            c.dmp.step(vector_arg(sensed, "tactus.dmp.CoupledDmp.step: sensed", c.dmp.sensed_dims()), *c.state);
+            return coupled_state_dict(*c.state);
+          },
+          py::arg("sensed"), "One control step with the sensed values (sensed_dims,): the new state (a dict of new arrays).");
 
   dmpm.def(
       "fit",

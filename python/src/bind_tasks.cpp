@@ -42,6 +42,15 @@ void bind_tasks(py::module_& m) {
       .def_property_readonly("feedback_size", &tasks::Skill::feedback_size)
       .def_readonly("demonstrations", &tasks::Skill::demonstrations)
       .def_property_readonly("alignment", [](const tasks::Skill& s) { return tasks::alignment_name(s.alignment); })
+      .def_readonly("motion", &tasks::Skill::motion, "the motion DMP (hand x, y, z)")
+      .def_readonly("sensory", &tasks::Skill::sensory, "the sensory DMP (the desired tactile components)")
+      .def_property_readonly("phase_of_kernel",
+                             [](const tasks::Skill& s) {
+                               std::vector<int> v;
+                               for (Eigen::Index i = 0; i < s.phases.kernels(); ++i) v.push_back(s.phases.phase_of(i));
+                               return v;
+                             },
+                             "the action phase of each kernel (-1: no feedback)")
       .def_property("feedback_theta", [](const tasks::Skill& s) { return Eigen::VectorXd(s.feedback_theta); },
                     [](tasks::Skill& s, const Eigen::VectorXd& theta) {
                       if (theta.size() != 0 && theta.size() != s.feedback_size()) {

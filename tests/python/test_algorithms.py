@@ -175,3 +175,34 @@ def test_tactile_dtw_normalization_and_warp():
     np.testing.assert_allclose(tactus.tactile.warp(a, (0.0, 0.0, 0.0)), a, atol=1e-12)
     with pytest.raises(ValueError, match="cells per frame"):
         tactus.tactile.similarity(np.zeros((3, 100)))
+
+
+def test_coupled_dmp_without_feedback_is_the_motion_rollout(tmp_path):
+    demo = _write_demo(tmp_path / "demo.csv")
+    motion = tactus.dmp.fit([demo], kernels=12)
+    t = demo[:, 0]
+    sensed_demo = np.column_stack([t, np.cos(3 * (t - t[0])), np.sin(2 * (t - t[0]))])
+    sensory = tactus.dmp.fit([sensed_demo], kernels=12)
+    c = tactus.dmp.CoupledDmp(motion, sensory)
+    st = c.start(0.002)
+    steps = 300
+    positions = [st["position"]]
+    for _ in range(steps):
+        st = c.step(st["desired_sensation"] + 0.3)  # off the desired sensation, but no weights yet
+        positions.append(st["position"])
+    traj = motion.rollout(dt=0.002, duration=steps * 0.002)
+    np.testing.assert_allclose(np.array(positions), traj["positions"], rtol=0, atol=1e-12)
+
+    # Weights on every kernel: a deviation from the desired sensation drives the motion, none does not.
+    theta = np.ones(2 * 2 * 1)  # motion dims x sensed dims x 1 phase
+    c.set_phase_weights(theta, [0] * 12, 1)
+    st = c.start(0.002)
+    for _ in range(50):
+        st = c.step(st["desired_sensation"])
+    assert np.all(st["feedback_forcing"] == 0.0)
+    st = c.step(st["desired_sensation"] + 1.0)
+    assert np.all(np.abs(st["feedback_forcing"]) > 0.0)
+    with pytest.raises(ValueError, match="theta"):
+        c.set_phase_weights(np.ones(3), [0] * 12, 1)
+    with pytest.raises(ValueError, match="sensed"):
+        c.step(np.zeros(5))

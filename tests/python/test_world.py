@@ -197,3 +197,13 @@ def test_render_gives_an_rgb_image():
     np.testing.assert_array_equal(world.render(96, 64), img)  # same state, same pixels
     with pytest.raises(ValueError, match="width"):
         world.render(4, 64)
+
+
+def test_import_needs_no_display():
+    import os
+    import subprocess
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    p = subprocess.run([sys.executable, "-c", "import tactus; w = tactus.World('grasp'); w.step(5); print(w.steps)"],
+                       env=env, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.strip() == "5"
