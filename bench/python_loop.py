@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The Python twin of `tactus-headless bench --only step20_tactile_loop`: a loop of world.step(20) and
 world.tactile() on the scrape scene, timed in CPU seconds of this thread (time.thread_time, as the CLI's
-bench uses CLOCK_THREAD_CPUTIME_ID), reported in microseconds per iteration.
+bench uses CLOCK_THREAD_CPUTIME_ID), reported in microseconds per iteration; binding_overhead_us is the
+same two calls without physics (world.step(0)), what the binding adds to each iteration.
 
     PYTHONPATH=build/release/python .venv/bin/python bench/python_loop.py --seconds 5 [--json]
 """
@@ -25,8 +26,16 @@ def measure(budget_s):
             checksum += frame.t
         loops += 10
     cpu, wall = time.thread_time() - cpu0, time.perf_counter() - wall0
+    # What the binding itself costs per iteration: the same calls with no physics (step(0)).
+    calls = 20000
+    c0 = time.thread_time()
+    for _ in range(calls):
+        world.step(0)
+        world.tactile()
+    overhead_us = 1e6 * (time.thread_time() - c0) / calls
     return {"value": 1e6 * cpu / loops, "wall_value": 1e6 * wall / loops, "unit": "us per iteration",
-            "iterations": loops, "frames": world.frame_count, "frame_t_sum_s": checksum}
+            "iterations": loops, "frames": world.frame_count, "frame_t_sum_s": checksum,
+            "binding_overhead_us": overhead_us}
 
 
 def main(argv=None):
