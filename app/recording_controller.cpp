@@ -108,6 +108,7 @@ void RecordingController::start() {
   // Flushing by wall time is the writer's job as frames come; update() flushes too, so that a
   // paused simulation (no frames) leaves nothing in the buffer.
   error_.clear();
+  take_complete_ = true;
   writer_ = std::make_unique<io::RecordingWriter>(
       take_path_, header, std::chrono::milliseconds(static_cast<long long>(1000 * settings_.flush_interval_s)));
   timeline_.clear();
@@ -131,6 +132,21 @@ std::optional<std::filesystem::path> RecordingController::save() {
   if (ec) {
     error_ = "cannot save " + take_path_.string() + " as " + path.string() + ": " + ec.message();
     return std::nullopt;  // the take stays, stopped, on disk
+  }
+  if (!take_complete_) {  // the writer gave up: what the file says, as any reader will see it
+    try {
+      demos_.push_back(describe(path, io::read_recording(path)));
+    } catch (const std::exception& e) {
+      error_ = std::string("saved ") + path.string() + ", but it does not read: " + e.what();
+      Demonstration d;
+      d.path = path;
+      d.completeness = "unreadable";
+      d.complete = d.selected = false;
+      demos_.push_back(d);
+    }
+    state_ = TakeState::kIdle;
+    take_path_.clear();
+    return path;
   }
   Demonstration d;
   d.path = path;
@@ -162,6 +178,7 @@ void RecordingController::on_frame(const sensors::TactileFrame& f) {
     // with what reached the file.
     error_ = std::string("recording stopped: ") + e.what();
     writer_->abandon(e.what());  // the closing line says why, if the disk takes it
+    take_complete_ = false;
     writer_.reset();
     state_ = TakeState::kStopped;
     return;

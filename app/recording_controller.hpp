@@ -129,6 +129,7 @@ class RecordingController {
   sensors::TactileSensor* sensor_ = nullptr;
   TakeState state_ = TakeState::kIdle;
   std::unique_ptr<io::RecordingWriter> writer_;
+  bool take_complete_ = true;  // false once the writer failed: the take is not a complete demonstration
   std::filesystem::path take_path_;
   int take_index_ = -1;
   Timeline timeline_;

@@ -62,6 +62,7 @@ TEST_F(Recording, TheTakeOnDiskIsReadableWhileItIsRecorded) {
   EXPECT_EQ(mid.header.scene, "scrape");
   EXPECT_FALSE(mid.truncated);
   ASSERT_EQ(mid.frames.size(), 30u);
+  EXPECT_EQ(io::completeness(mid).rfind("incomplete: killed after 30 frames, ", 0), 0u) << io::completeness(mid);  // no closing line yet
   EXPECT_EQ(rec.take_frames(), 30);
   // The held spatula presses on the pads; the simulator's in-hand pose is recorded with each frame.
   EXPECT_GT(mid.frames.back().sensors.pressure.pressure_kpa.maxCoeff(), 0.0);
@@ -73,7 +74,11 @@ TEST_F(Recording, TheTakeOnDiskIsReadableWhileItIsRecorded) {
   studio.post(intent::StopRecording{});
   ui_frame();
   EXPECT_EQ(rec.state(), TakeState::kStopped);
-  EXPECT_EQ(io::read_recording(take).frames.size(), 50u);  // closed: complete
+  const io::Recording closed = io::read_recording(take);
+  EXPECT_EQ(closed.frames.size(), 50u);
+  ASSERT_TRUE(closed.end);
+  EXPECT_EQ(closed.end->reason, "stopped");
+  EXPECT_EQ(io::completeness(closed), "complete");
   studio.post(intent::SaveTake{});
   ui_frame();
   EXPECT_EQ(rec.state(), TakeState::kIdle);
@@ -81,6 +86,7 @@ TEST_F(Recording, TheTakeOnDiskIsReadableWhileItIsRecorded) {
   ASSERT_EQ(rec.demos().size(), 1u);
   EXPECT_EQ(rec.demos()[0].path, dir / "demo_00.jsonl");
   EXPECT_EQ(rec.demos()[0].frames, 50);
+  EXPECT_EQ(rec.demos()[0].completeness, "complete");
   EXPECT_EQ(io::read_recording(dir / "demo_00.jsonl").frames.size(), 50u);
 }
 

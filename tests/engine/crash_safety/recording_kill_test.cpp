@@ -141,11 +141,12 @@ TEST(RecordingKill, EveryCutOfTheLastLineReadsAsTheFramesBeforeIt) {
       f.sensors.normal_force_n = {1.0 * i, 2.0 * i};
       w.append(f);
     }
+    w.close();
   }
   const std::string full = slurp(path);
   // The closing line is the last: cut anywhere in it, the three frames stay and the end is gone.
   const std::size_t end_start = full.rfind('\n', full.size() - 2) + 1;
-  ASSERT_EQ(full.compare(end_start, 8, "{\"end\": "), 0) << full.substr(end_start);
+  ASSERT_EQ(full.compare(end_start, 7, "{\"end\":"), 0) << full.substr(end_start);
   for (std::size_t cut = end_start + 1; cut < full.size() - 1; ++cut) {
     const io::Recording r = io::parse_recording(full.substr(0, cut), "r.jsonl");
     ASSERT_TRUE(r.truncated) << "cut at " << cut;
