@@ -172,6 +172,7 @@ Command learn_command() {
               io::write_file_atomic(checkpoint_path, c.dump() + "\n");
               tasks::checkpoint_written();
             };
+            const std::size_t finished_before = done.size();  // scenes the checkpoint had finished
             std::vector<LearningCurve> curves;
             Json results = Json::array();
             Json timing = Json::array();
@@ -181,9 +182,9 @@ Command learn_command() {
               const auto total_sets = o.updates + 1;
               tasks::LearnOptions so = o;
               so.on_checkpoint = [&](const tasks::LearnState& st) { write_checkpoint(&st); };
-              if (si == done.size() && resume_state) so.resume = &*resume_state;
+              if (si == finished_before && resume_state) so.resume = &*resume_state;
               tasks::LearnResult r;
-              if (si < done.size()) {
+              if (si < finished_before) {
                 // Finished before the kill: its result is in the checkpoint, and its files are
                 // written again from it (the same bytes).
                 r = tasks::learn_result_from_json(done[si], std::string(kCheckpointName) + ": done[" + std::to_string(si) + "]");

@@ -522,15 +522,16 @@ AllOutcome run_all(const AllConfig& c, std::uint64_t seed, const fs::path& dir, 
   std::vector<LearningCurve> curves;
   Json lj = Json::array();
   const std::optional<tasks::LearnState> resume_state = k.learning_current;
+  const std::size_t finished_before = k.learning_done.size();  // scenes the checkpoint had finished
   for (std::size_t t = 0; t < c.learn_scenes.size(); ++t) {
     const auto scene = scene::load_scene(c.learn_scenes[t]);
     const int total_sets = c.learn.updates + 1;
     tasks::LearnResult r;
-    if (t < k.learning_done.size()) {
+    if (t < finished_before) {
       r = tasks::learn_result_from_json(k.learning_done[t], std::string(kAllCheckpointName) + ": learning_done");
     } else {
       tasks::LearnOptions lo = c.learn;
-      if (t == k.learning_done.size() && resume_state) lo.resume = &*resume_state;
+      if (t == finished_before && resume_state) lo.resume = &*resume_state;
       lo.on_checkpoint = [&](const tasks::LearnState& st) {
         k.learning_current = st;
         k.save(dir);

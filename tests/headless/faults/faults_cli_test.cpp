@@ -51,16 +51,18 @@ void write_text(const fs::path& p, const std::string& text) {
 
 // Three demonstrations and a small skill, made once for the whole program (about 2 s).
 class Faults : public ::testing::Test {
+ public:
+  static fs::path demos() { return scratch() / "demos"; }
+  static fs::path skill() { return scratch() / "skill.json"; }
+
  protected:
   static void SetUpTestSuite() {
+    if (fs::exists(skill())) return;  // made for an earlier suite of this program
     const auto t = run({"teach", "--task", "scrape", "--demos", "3", "--seed", "5", "--out", demos().string()});
     ASSERT_EQ(t.status, 0) << t.err;
     const auto b = run({"skill", "build", "--demos", demos().string(), "--out", skill().string(), "--kernels", "10", "--no-figures"});
     ASSERT_EQ(b.status, 0) << b.err;
   }
-  static void TearDownTestSuite() { fs::remove_all(scratch()); }
-  static fs::path demos() { return scratch() / "demos"; }
-  static fs::path skill() { return scratch() / "skill.json"; }
 };
 
 // ------------------------------------------------------------------ complete or not
@@ -139,6 +141,7 @@ class Resume : public Faults {
  protected:
   static void SetUpTestSuite() {
     Faults::SetUpTestSuite();
+    if (fs::exists(reference_dir() / "fig4_4.png")) return;
     const auto r = run(learn_args(reference_dir(), "--out"));
     ASSERT_EQ(r.status, 0) << r.err;
   }
@@ -301,6 +304,12 @@ TEST_F(Faults, EveryKindOfResultWhoseWriteFailsEndsWithExit2NamingTheFile) {
     expect_no_result_named(s, c.failing);
   }
 }
+
+// The scratch folder goes when the program ends.
+struct RemoveScratch : ::testing::Environment {
+  void TearDown() override { fs::remove_all(scratch()); }
+};
+const auto* const remove_scratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
 
 }  // namespace
 }  // namespace tactus
