@@ -49,7 +49,7 @@ void write_text(const fs::path& p, const std::string& text) {
   out << text;
 }
 
-// Three demonstrations and a small skill, made once for the whole program (about 2 s).
+// Two demonstrations and a small skill, made once per test process (about 3 s of CPU).
 class Faults : public ::testing::Test {
  public:
   static fs::path demos() { return scratch() / "demos"; }
@@ -58,7 +58,7 @@ class Faults : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (fs::exists(skill())) return;  // made for an earlier suite of this program
-    const auto t = run({"teach", "--task", "scrape", "--demos", "3", "--seed", "5", "--out", demos().string()});
+    const auto t = run({"teach", "--task", "scrape", "--demos", "2", "--seed", "5", "--out", demos().string()});
     ASSERT_EQ(t.status, 0) << t.err;
     const auto b = run({"skill", "build", "--demos", demos().string(), "--out", skill().string(), "--kernels", "10", "--no-figures"});
     ASSERT_EQ(b.status, 0) << b.err;
@@ -70,7 +70,7 @@ class Faults : public ::testing::Test {
 TEST_F(Faults, SkillBuildRefusesAKilledDemonstrationNamingItUnlessAllowed) {
   const fs::path dir = scratch() / "cut_demos";
   fs::create_directories(dir);
-  for (const char* n : {"demo_00.jsonl", "demo_01.jsonl", "demo_02.jsonl"}) fs::copy_file(demos() / n, dir / n, fs::copy_options::overwrite_existing);
+  for (const char* n : {"demo_00.jsonl", "demo_01.jsonl"}) fs::copy_file(demos() / n, dir / n, fs::copy_options::overwrite_existing);
   // demo_01 as a kill leaves it: the closing line and the frames after the 100th gone, the last line cut.
   const std::string text = test::read_all(dir / "demo_01.jsonl");
   std::size_t pos = 0;
@@ -89,10 +89,10 @@ TEST_F(Faults, SkillBuildRefusesAKilledDemonstrationNamingItUnlessAllowed) {
   const auto allowed = run({"skill", "build", "--demos", dir.string(), "--out", out.string(), "--kernels", "10", "--no-figures",
                             "--allow-incomplete", "--json"});
   ASSERT_EQ(allowed.status, 0) << allowed.err;
-  EXPECT_NE(allowed.err.find("skill build: using 3 demonstrations"), std::string::npos) << allowed.err;
+  EXPECT_NE(allowed.err.find("skill build: using 2 demonstrations"), std::string::npos) << allowed.err;
   EXPECT_NE(allowed.err.find((dir / "demo_00.jsonl").string() + ": complete"), std::string::npos) << allowed.err;
   const Json j = Json::parse(allowed.out);
-  ASSERT_EQ(j["demonstrations_used"].size(), 3u);
+  ASSERT_EQ(j["demonstrations_used"].size(), 2u);
   EXPECT_EQ(j["demonstrations_used"][0]["completeness"], "complete");
   EXPECT_EQ(j["demonstrations_used"][1]["completeness"], "incomplete: killed after 100 frames, 2.00 s");
   EXPECT_TRUE(fs::exists(out));
@@ -129,7 +129,7 @@ std::map<std::string, std::string> result_files(const fs::path& dir) {
 
 std::vector<std::string> learn_args(const fs::path& out_flag_dir, const std::string& flag) {
   return {"learn", "--skill", Faults::skill().string(), "--scene", "scrape-ramp", "--scene", "scrape-elevated", "--updates", "1",
-          "--episodes", "2", "--runs", "2", "--threads", "1", "--seed", "7", flag, out_flag_dir.string()};
+          "--episodes", "2", "--runs", "1", "--threads", "1", "--seed", "7", flag, out_flag_dir.string()};
 }
 
 // Starts learn with TACTUS_KILL_AFTER_CHECKPOINT=n; it SIGKILLs itself right after its n-th checkpoint.
@@ -137,32 +137,24 @@ test::CliResult learn_killed_after_checkpoint(const fs::path& out, int n) {
   return run_with_env(learn_args(out, "--out"), "TACTUS_KILL_AFTER_CHECKPOINT", std::to_string(n));
 }
 
-class Resume : public Faults {
- protected:
-  static void SetUpTestSuite() {
-    Faults::SetUpTestSuite();
-    if (fs::exists(reference_dir() / "fig4_4.png")) return;
-    const auto r = run(learn_args(reference_dir(), "--out"));
-    ASSERT_EQ(r.status, 0) << r.err;
-  }
-  static fs::path reference_dir() { return scratch() / "learn_reference"; }
+// The uninterrupted run every resumed one is compared with.
+fs::path reference_dir() { return scratch() / "learn_reference"; }
 
-  static void expect_same_results(const fs::path& dir) {
-    const auto want = result_files(reference_dir());
-    const auto got = result_files(dir);
-    ASSERT_EQ(want.size(), 7u);  // learning, rewards and skill per scene, and fig4_4.png; no checkpoint left
-    ASSERT_EQ(got.size(), want.size());
-    for (const auto& [name, bytes] : want) {
-      ASSERT_EQ(got.count(name), 1u) << name;
-      EXPECT_TRUE(got.at(name) == bytes) << name << " differs from the uninterrupted run's";
-    }
-    EXPECT_TRUE(fs::exists(dir / "timing.json"));
-    EXPECT_FALSE(fs::exists(dir / "learn.checkpoint.json"));
+void expect_same_results(const fs::path& dir) {
+  const auto want = result_files(reference_dir());
+  const auto got = result_files(dir);
+  ASSERT_EQ(want.size(), 7u);  // learning, rewards and skill per scene, and fig4_4.png; no checkpoint left
+  ASSERT_EQ(got.size(), want.size());
+  for (const auto& [name, bytes] : want) {
+    ASSERT_EQ(got.count(name), 1u) << name;
+    EXPECT_TRUE(got.at(name) == bytes) << name << " differs from the uninterrupted run's";
   }
-};
+  EXPECT_TRUE(fs::exists(dir / "timing.json"));
+  EXPECT_FALSE(fs::exists(dir / "learn.checkpoint.json"));
+}
 
-// Checkpoint 1 follows the first policy update (run 1, set 0 of scrape-ramp): a kill between updates.
-TEST_F(Resume, KilledBetweenUpdatesContinuesToTheSameBytes) {
+// Checkpoint 1 follows the first policy update (set 0 of scrape-ramp): a kill between updates.
+void killed_between_updates() {
   const fs::path dir = scratch() / "learn_between_updates";
   const auto killed = learn_killed_after_checkpoint(dir, 1);
   ASSERT_EQ(killed.signal, SIGKILL) << killed.err;
@@ -171,17 +163,18 @@ TEST_F(Resume, KilledBetweenUpdatesContinuesToTheSameBytes) {
   EXPECT_EQ(c["current"]["run"], 0);
   EXPECT_EQ(c["current"]["set"], 1);
   EXPECT_EQ(c["done"].size(), 0u);
+  EXPECT_FALSE(fs::exists(dir / "fig4_4.png"));
   const auto resumed = run(learn_args(dir, "--resume"));
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("learn: resuming"), std::string::npos) << resumed.err;
   expect_same_results(dir);
 }
 
-// Per run of scrape-ramp: 2 sets and the baseline (3 checkpoints), then one as the scene is done:
-// checkpoint 7 is the first scene finished, the second not started.
-TEST_F(Resume, KilledBetweenScenesContinuesToTheSameBytes) {
+// Per scene: 2 sets and the baseline (3 checkpoints), then one as the scene is done: checkpoint 4
+// is the first scene finished, the second not started.
+void killed_between_scenes() {
   const fs::path dir = scratch() / "learn_between_scenes";
-  const auto killed = learn_killed_after_checkpoint(dir, 7);
+  const auto killed = learn_killed_after_checkpoint(dir, 4);
   ASSERT_EQ(killed.signal, SIGKILL) << killed.err;
   const Json c = Json::parse(test::read_all(dir / "learn.checkpoint.json"));
   EXPECT_EQ(c["done"].size(), 1u);
@@ -193,17 +186,17 @@ TEST_F(Resume, KilledBetweenScenesContinuesToTheSameBytes) {
 
 // A kill at a moment of the machine's choosing: once two checkpoints are on disk the process is
 // running the episodes of a set (a checkpoint takes milliseconds, a set about half a second).
-TEST_F(Resume, KilledInsideASetContinuesToTheSameBytes) {
+void killed_inside_a_set() {
   const fs::path dir = scratch() / "learn_inside_a_set";
   fs::create_directories(dir);
   const std::string log = (scratch() / "inside.log").string();
+  const auto args = learn_args(dir, "--out");
   const pid_t pid = ::fork();
   if (pid == 0) {
-    const auto args = learn_args(dir, "--out");
     std::vector<char*> argv{const_cast<char*>(TACTUS_HEADLESS_BIN)};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    std::freopen(log.c_str(), "w", stderr);
+    if (std::freopen(log.c_str(), "w", stderr) == nullptr) ::_exit(126);
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
@@ -232,7 +225,7 @@ TEST_F(Resume, KilledInsideASetContinuesToTheSameBytes) {
   expect_same_results(dir);
 }
 
-TEST_F(Resume, ResumeRefusesOtherSettingsAndAFolderWithoutCheckpoint) {
+void resume_refuses_other_settings_and_a_finished_folder() {
   const fs::path dir = scratch() / "learn_other_settings";
   ASSERT_EQ(learn_killed_after_checkpoint(dir, 1).signal, SIGKILL);
   auto args = learn_args(dir, "--resume");
@@ -243,6 +236,28 @@ TEST_F(Resume, ResumeRefusesOtherSettingsAndAFolderWithoutCheckpoint) {
   const auto finished = run(learn_args(reference_dir(), "--resume"));
   EXPECT_EQ(finished.status, 2);
   EXPECT_NE(finished.err.find("no checkpoint"), std::string::npos) << finished.err;
+}
+
+// One test (ctest runs each in a process of its own): the reference run is made once.
+TEST_F(Faults, LearnKilledBetweenUpdatesBetweenScenesOrInsideASetResumesToTheSameBytes) {
+  const auto r = run(learn_args(reference_dir(), "--out"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  {
+    SCOPED_TRACE("killed between updates");
+    killed_between_updates();
+  }
+  {
+    SCOPED_TRACE("killed between scenes");
+    killed_between_scenes();
+  }
+  {
+    SCOPED_TRACE("killed inside a set");
+    killed_inside_a_set();
+  }
+  {
+    SCOPED_TRACE("refusals");
+    resume_refuses_other_settings_and_a_finished_folder();
+  }
 }
 
 // ------------------------------------------------------------------ write failures

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -36,11 +37,12 @@ fs::path scratch_root() {
   return d;
 }
 
-CliRun run(const std::string& args) {
+// `env`: NAME=VALUE settings for the command (test hooks).
+CliRun run(const std::string& args, const std::string& env = "") {
   const fs::path dir = scratch_root();
   fs::create_directories(dir);
   const fs::path out = dir / ".out", err = dir / ".err";
-  const std::string cmd = "cd '" + dir.string() + "' && '" + std::string(TACTUS_HEADLESS_BIN) + "' " + args + " > '" +
+  const std::string cmd = "cd '" + dir.string() + "' && " + env + " '" + std::string(TACTUS_HEADLESS_BIN) + "' " + args + " > '" +
                           out.string() + "' 2> '" + err.string() + "'";
   const int raw = std::system(cmd.c_str());
   CliRun r;
@@ -150,6 +152,47 @@ void check_localization_is_reproduce_localization() {
   }
 }
 
+// Every file under `dir` by relative path, but the wall clock's: timing.json and report.md (its
+// "Machine and time" table and start date; compared from section 1 on).
+std::map<std::string, std::string> result_files(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = e.path().lexically_relative(dir).generic_string();
+    if (rel == "timing.json") continue;
+    std::string bytes = read_all(e.path());
+    if (rel == "report.md") bytes = bytes.substr(bytes.find("## 1. "));
+    files[rel] = bytes;
+  }
+  return files;
+}
+
+// `reproduce all` SIGKILLed inside its learning part (TACTUS_KILL_AFTER_CHECKPOINT=5: after the
+// three parts before it and the first scene's two sets) continues with --resume to the same files
+// as the run never interrupted (docs/hardening.md "Resume").
+void check_resume_after_kill() {
+  const CliRun killed = run("reproduce all --quick --out resumed --seed 3", "TACTUS_KILL_AFTER_CHECKPOINT=5");
+  ASSERT_TRUE(killed.status == 128 + 9 || killed.status == -1) << "not killed (" << killed.status << "): " << killed.err;  // sh reports a SIGKILL as 137
+  const fs::path dir = scratch_root() / "resumed";
+  ASSERT_TRUE(fs::exists(dir / "reproduce.checkpoint.json"));
+  EXPECT_FALSE(fs::exists(dir / "results.json"));
+  const CliRun resumed = run("reproduce all --quick --resume resumed --seed 3");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("reproduce: resuming"), std::string::npos) << resumed.err;
+  EXPECT_EQ(resumed.err.find("1/4 localization"), std::string::npos) << "a finished part ran again:\n" << resumed.err;
+  EXPECT_FALSE(fs::exists(dir / "reproduce.checkpoint.json"));
+  const auto want = result_files(full_dir());
+  const auto got = result_files(dir);
+  EXPECT_GT(want.size(), 20u);
+  ASSERT_EQ(got.size(), want.size());
+  for (const auto& [name, bytes] : want) {
+    ASSERT_EQ(got.count(name), 1u) << name;
+    EXPECT_TRUE(got.at(name) == bytes) << name << " differs from the uninterrupted run's";
+  }
+  const Json timing = Json::parse(read_all(dir / "timing.json"));
+  EXPECT_TRUE(timing["resumed"].get<bool>());
+}
+
 TEST(ReproduceAll, QuickRunWritesTheReportFiguresAndRawResults) {
   fs::remove_all(scratch_root());
   const CliRun result = run("reproduce all --quick --out full --seed 3 --json");
@@ -169,6 +212,10 @@ TEST(ReproduceAll, QuickRunWritesTheReportFiguresAndRawResults) {
   {
     SCOPED_TRACE("section 1 = reproduce localization");
     check_localization_is_reproduce_localization();
+  }
+  {
+    SCOPED_TRACE("killed and resumed");
+    check_resume_after_kill();
   }
   fs::remove_all(scratch_root());
 }
