@@ -176,16 +176,20 @@ void RecordingController::on_frame(const sensors::TactileFrame& f) {
   } catch (const std::exception& e) {
     // A full disk or a vanished folder must not take the simulation down: the take ends here,
     // with what reached the file.
-    error_ = std::string("recording stopped: ") + e.what();
-    writer_->abandon(e.what());  // the closing line says why, if the disk takes it
-    take_complete_ = false;
-    writer_.reset();
-    state_ = TakeState::kStopped;
+    fail_take(e.what());
     return;
   }
   timeline_.t_s.push_back(static_cast<float>(f.t));
   timeline_.max_kpa.push_back(f.pressure.pressure_kpa.size() > 0 ? static_cast<float>(f.pressure.pressure_kpa.maxCoeff()) : 0.0f);
   timeline_.force_n.push_back(static_cast<float>(f.normal_force_n[0] + f.normal_force_n[1]));
+}
+
+void RecordingController::fail_take(const std::string& what) {
+  error_ = "recording stopped: " + what;
+  writer_->abandon(what);  // the closing line says why, if the disk still takes it
+  take_complete_ = false;
+  writer_.reset();
+  state_ = TakeState::kStopped;
 }
 
 void RecordingController::add_file(const std::filesystem::path& file) {
@@ -245,7 +249,7 @@ void RecordingController::update(double wall_dt_s) {
     try {
       writer_->flush();
     } catch (const std::exception& e) {
-      error_ = std::string("recording: ") + e.what();
+      fail_take(e.what());
     }
     last_flush_s_ = clock_();
     ++flushes_;

@@ -128,6 +128,9 @@ class RecordingController {
   int listener_ = 0;
   sensors::TactileSensor* sensor_ = nullptr;
   TakeState state_ = TakeState::kIdle;
+  // A full disk or a vanished folder must not take the simulation down: the take ends here, with
+  // what reached the file, and is not a complete demonstration.
+  void fail_take(const std::string& what);
   std::unique_ptr<io::RecordingWriter> writer_;
   bool take_complete_ = true;  // false once the writer failed: the take is not a complete demonstration
   std::filesystem::path take_path_;

@@ -155,5 +155,30 @@ TEST_F(Recording, AnUnwritableFolderIsAClearError) {
   EXPECT_EQ(rec.state(), TakeState::kIdle);
 }
 
+// The disk fails in the middle of a take (TACTUS_FAIL_WRITE, docs/hardening.md "Write failures"):
+// the simulation goes on, the take stops with the file's name and the reason, and once saved the
+// demonstration is listed as incomplete and left out of the next skill build.
+TEST_F(Recording, AWriteFailureStopsTheTakeAndTheDemonstrationIsListedIncomplete) {
+  RecordingController& rec = studio.recording();
+  studio.post(intent::ToggleRecording{});
+  ui_frame();
+  ASSERT_EQ(rec.state(), TakeState::kRecording);
+  tactile_frames(10);
+  ui_frame(0.6);  // flushed: 10 frames on disk
+  ::setenv("TACTUS_FAIL_WRITE", "take_", 1);
+  tactile_frames(10);
+  ui_frame(0.6);  // the next flush fails
+  ::unsetenv("TACTUS_FAIL_WRITE");
+  EXPECT_EQ(rec.state(), TakeState::kStopped);
+  EXPECT_NE(rec.error().find("take_00.jsonl': No space left on device"), std::string::npos) << rec.error();
+  studio.post(intent::SaveTake{});
+  ui_frame();
+  ASSERT_EQ(rec.demos().size(), 1u);
+  const Demonstration& d = rec.demos()[0];
+  EXPECT_EQ(d.completeness.rfind("incomplete: killed after 10 frames, ", 0), 0u) << d.completeness;
+  EXPECT_FALSE(d.complete);
+  EXPECT_FALSE(d.selected);
+}
+
 }  // namespace
 }  // namespace tactus::app

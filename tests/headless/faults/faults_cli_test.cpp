@@ -233,6 +233,12 @@ void resume_refuses_other_settings_and_a_finished_folder() {
   const auto other_seed = run(args);
   EXPECT_EQ(other_seed.status, 2);
   EXPECT_NE(other_seed.err.find("the checkpoint was made with seed 7, this command has 8"), std::string::npos) << other_seed.err;
+  auto both = learn_args(dir, "--resume");
+  both.push_back("--out");
+  both.push_back((scratch() / "elsewhere").string());
+  const auto two_folders = run(both);
+  EXPECT_EQ(two_folders.status, 2);
+  EXPECT_NE(two_folders.err.find("names another folder"), std::string::npos) << two_folders.err;
   const auto finished = run(learn_args(reference_dir(), "--resume"));
   EXPECT_EQ(finished.status, 2);
   EXPECT_NE(finished.err.find("no checkpoint"), std::string::npos) << finished.err;

@@ -244,6 +244,8 @@ TEST(ReproduceCli, BadArgumentsExit2NamingTheOption) {
       {"reproduce all", "--out"},
       {"reproduce all --out x --threads 0", "--threads"},
       {"reproduce all --out x --quick=yes", "--quick"},
+      {"reproduce all --resume nosuch", "no checkpoint nosuch/reproduce.checkpoint.json"},
+      {"reproduce all --out x --resume y", "--out x names another folder"},
       {"reproduce timeseries --out x --localization gps", "voting"},
       {"reproduce timeseries --out x --count 1", "--count"},
       {"reproduce timeseries --out x --window -3", "--window"},
