@@ -108,6 +108,7 @@ void RecordingController::start() {
   // Flushing by wall time is the writer's job as frames come; update() flushes too, so that a
   // paused simulation (no frames) leaves nothing in the buffer.
   error_.clear();
+  take_complete_ = true;
   writer_ = std::make_unique<io::RecordingWriter>(
       take_path_, header, std::chrono::milliseconds(static_cast<long long>(1000 * settings_.flush_interval_s)));
   timeline_.clear();
@@ -131,6 +132,21 @@ std::optional<std::filesystem::path> RecordingController::save() {
   if (ec) {
     error_ = "cannot save " + take_path_.string() + " as " + path.string() + ": " + ec.message();
     return std::nullopt;  // the take stays, stopped, on disk
+  }
+  if (!take_complete_) {  // the writer gave up: what the file says, as any reader will see it
+    try {
+      demos_.push_back(describe(path, io::read_recording(path)));
+    } catch (const std::exception& e) {
+      error_ = std::string("saved ") + path.string() + ", but it does not read: " + e.what();
+      Demonstration d;
+      d.path = path;
+      d.completeness = "unreadable";
+      d.complete = d.selected = false;
+      demos_.push_back(d);
+    }
+    state_ = TakeState::kIdle;
+    take_path_.clear();
+    return path;
   }
   Demonstration d;
   d.path = path;
@@ -160,15 +176,20 @@ void RecordingController::on_frame(const sensors::TactileFrame& f) {
   } catch (const std::exception& e) {
     // A full disk or a vanished folder must not take the simulation down: the take ends here,
     // with what reached the file.
-    error_ = std::string("recording stopped: ") + e.what();
-    writer_->abandon(e.what());  // the closing line says why, if the disk takes it
-    writer_.reset();
-    state_ = TakeState::kStopped;
+    fail_take(e.what());
     return;
   }
   timeline_.t_s.push_back(static_cast<float>(f.t));
   timeline_.max_kpa.push_back(f.pressure.pressure_kpa.size() > 0 ? static_cast<float>(f.pressure.pressure_kpa.maxCoeff()) : 0.0f);
   timeline_.force_n.push_back(static_cast<float>(f.normal_force_n[0] + f.normal_force_n[1]));
+}
+
+void RecordingController::fail_take(const std::string& what) {
+  error_ = "recording stopped: " + what;
+  writer_->abandon(what);  // the closing line says why, if the disk still takes it
+  take_complete_ = false;
+  writer_.reset();
+  state_ = TakeState::kStopped;
 }
 
 void RecordingController::add_file(const std::filesystem::path& file) {
@@ -228,7 +249,7 @@ void RecordingController::update(double wall_dt_s) {
     try {
       writer_->flush();
     } catch (const std::exception& e) {
-      error_ = std::string("recording: ") + e.what();
+      fail_take(e.what());
     }
     last_flush_s_ = clock_();
     ++flushes_;
