@@ -9,6 +9,40 @@
 
 namespace tactus::tasks {
 
+RandomGrasp random_grasp(const scene::SceneSpec& base, const scene::ObjectModel& object, const GraspCollectionOptions& o,
+                         Rng& rng, int index) {
+  const double offset_cm = o.offset_cm.value_or(object.grasp.offset_cm);
+  const double amin = o.angle_min_deg.value_or(object.grasp.angle_min_deg);
+  const double amax = o.angle_max_deg.value_or(object.grasp.angle_max_deg);
+  if (amin > amax) throw InputError("grasps: angle range [" + std::to_string(amin) + ", " + std::to_string(amax) + "] is empty");
+  std::optional<GraspSession> session;
+  GraspRequest req;
+  req.object = object;
+  req.grip_force_n = o.grip_force_n;
+  req.settle_s = o.settle_s;
+  std::string last_error;
+  for (int attempt = 0; attempt < o.max_attempts && !session; ++attempt) {
+    const double angle = rng.uniform(amin, amax);
+    const Eigen::Vector2d grip(0.01 * rng.uniform(-offset_cm, offset_cm), 0.01 * rng.uniform(-offset_cm, offset_cm));
+    const double a = deg_to_rad(angle);
+    const Eigen::Vector2d gp = object.grasp.grip_point_m;
+    // Frame origin such that the object's grip point lands at `grip`.
+    const Eigen::Vector2d origin = grip - Eigen::Vector2d(std::cos(a) * gp.x() - std::sin(a) * gp.y(),
+                                                          std::sin(a) * gp.x() + std::cos(a) * gp.y());
+    req.pose = {100.0 * origin.x(), 100.0 * origin.y(), angle};
+    try {
+      session = perform_grasp(base, req, rng.next_u64() >> 1);
+    } catch (const InputError& e) {  // this pose does not fit in the hand: draw another
+      last_error = e.what();
+    }
+  }
+  if (!session) {
+    throw InputError("grasps: no reachable pose for grasp " + std::to_string(index) + " of " + object.name + " in " +
+                     std::to_string(o.max_attempts) + " attempts (last: " + last_error + ")");
+  }
+  return {std::move(*session), req};
+}
+
 io::GraspDataset collect_grasps(const scene::SceneSpec& base, const scene::ObjectModel& object,
                                 const GraspCollectionOptions& o, std::uint64_t seed,
                                 const std::function<void(int, int)>& progress) {
@@ -29,46 +63,24 @@ io::GraspDataset collect_grasps(const scene::SceneSpec& base, const scene::Objec
   d.info["settle_s"] = o.settle_s;
   for (int i = 0; i < o.count; ++i) {
     Rng rng = master.split(static_cast<std::uint64_t>(i));
-    std::optional<GraspSession> session;
-    GraspRequest req;
-    req.object = object;
-    req.grip_force_n = o.grip_force_n;
-    req.settle_s = o.settle_s;
-    std::string last_error;
-    for (int attempt = 0; attempt < o.max_attempts && !session; ++attempt) {
-      const double angle = rng.uniform(amin, amax);
-      const Eigen::Vector2d grip(0.01 * rng.uniform(-offset_cm, offset_cm), 0.01 * rng.uniform(-offset_cm, offset_cm));
-      const double a = deg_to_rad(angle);
-      const Eigen::Vector2d gp = object.grasp.grip_point_m;
-      // Frame origin such that the object's grip point lands at `grip`.
-      const Eigen::Vector2d origin = grip - Eigen::Vector2d(std::cos(a) * gp.x() - std::sin(a) * gp.y(),
-                                                            std::sin(a) * gp.x() + std::cos(a) * gp.y());
-      req.pose = {100.0 * origin.x(), 100.0 * origin.y(), angle};
-      try {
-        session = perform_grasp(base, req, rng.next_u64() >> 1);
-      } catch (const InputError& e) {  // this pose does not fit in the hand: draw another
-        last_error = e.what();
-      }
-    }
-    if (!session) {
-      throw InputError("grasps: no reachable pose for grasp " + std::to_string(i) + " of " + object.name + " in " +
-                       std::to_string(o.max_attempts) + " attempts (last: " + last_error + ")");
-    }
+    RandomGrasp g = random_grasp(base, object, o, rng, i);
+    GraspSession& session = g.session;
+    const GraspRequest& req = g.request;
     io::GraspRecord rec;
     rec.index = i;
-    rec.frames.push_back({session->frame.t, session->frame.pressure});
+    rec.frames.push_back({session.frame.t, session.frame.pressure});
     for (int f = 1; f < o.frames; ++f) {
-      const long long n = session->sensor->frame_count();
-      while (session->sensor->frame_count() == n) session->world->step();
-      rec.frames.push_back({session->sensor->latest().t, session->sensor->latest().pressure});
+      const long long n = session.sensor->frame_count();
+      while (session.sensor->frame_count() == n) session.world->step();
+      rec.frames.push_back({session.sensor->latest().t, session.sensor->latest().pressure});
     }
-    rec.true_pose = session->world->in_hand_pose(*session->world->held_object());
-    rec.info["opening_m"] = session->outcome.opening_m;
-    rec.info["contact_count"] = session->outcome.contact_count;
+    rec.true_pose = session.world->in_hand_pose(*session.world->held_object());
+    rec.info["opening_m"] = session.outcome.opening_m;
+    rec.info["contact_count"] = session.outcome.contact_count;
     rec.info["requested_x_cm"] = req.pose.x_cm;
     rec.info["requested_y_cm"] = req.pose.y_cm;
     rec.info["requested_angle_deg"] = req.pose.angle_deg;
-    if (!d.layout) d.layout = session->frame.pressure.layout;
+    if (!d.layout) d.layout = session.frame.pressure.layout;
     d.grasps.push_back(std::move(rec));
     if (progress) progress(i + 1, o.count);
   }

@@ -6,7 +6,9 @@
 #include <functional>
 #include <optional>
 
+#include "algorithms/common/rng.hpp"
 #include "engine/io/grasp_dataset.hpp"
+#include "engine/tasks/grasp.hpp"
 #include "engine/scene/scene_spec.hpp"
 
 namespace tactus::tasks {
@@ -23,6 +25,17 @@ struct GraspCollectionOptions {
   double settle_s = 0.5;
   int max_attempts = 50;     // per grasp, for poses that would put the object inside the hand
 };
+
+// One grasp at a random reachable pose, drawn from `rng` exactly as collect_grasps draws each of
+// its grasps (grasp i of a collection with seed s uses Rng(s).split(i)): the pose within the
+// options' (or the object file's) ranges, redrawn while it would put the object inside the hand.
+// `index` only names the grasp in the InputError thrown when no attempt fits.
+struct RandomGrasp {
+  GraspSession session;
+  GraspRequest request;  // as asked for; session.outcome.true_pose is where the object settled
+};
+RandomGrasp random_grasp(const scene::SceneSpec& base, const scene::ObjectModel& object, const GraspCollectionOptions& options,
+                         Rng& rng, int index = 0);
 
 io::GraspDataset collect_grasps(const scene::SceneSpec& base, const scene::ObjectModel& object,
                                 const GraspCollectionOptions& options, std::uint64_t seed,

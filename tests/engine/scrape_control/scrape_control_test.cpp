@@ -1,0 +1,156 @@
+// The scraping loop one tactile frame at a time (tasks::ScrapeControl): frames per step, rewards
+// that add up to the episode runner's, and target corrections that act on the physical world.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "algorithms/common/error.hpp"
+#include "engine/io/recording.hpp"
+#include "engine/tasks/demonstration.hpp"
+#include "engine/tasks/episode.hpp"
+#include "engine/tasks/scrape_control.hpp"
+#include "engine/tasks/skill.hpp"
+
+namespace tactus {
+namespace {
+
+class ScrapeControlTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const auto dir = std::filesystem::temp_directory_path() / ("tactus_scrape_control_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const auto scene = scene::load_scene("scrape");
+    std::vector<io::Recording> demos;
+    std::vector<std::string> names;
+    for (int i = 0; i < 4; ++i) {
+      const auto path = dir / ("demo_" + std::to_string(i) + ".jsonl");
+      (void)tasks::record_scrape_demonstration(scene, tasks::ScrapeScript{}, 200 + i, path);
+      demos.push_back(io::read_recording(path));
+      names.push_back(path.filename().string());
+    }
+    std::filesystem::remove_all(dir);
+    skill_ = new tasks::Skill(tasks::build_skill(demos, names, {}));
+  }
+  static void TearDownTestSuite() { delete skill_; }
+
+  // Mean normal force on both pads over the frames of the skill's middle (scraping) phase, with
+  // a constant target correction; also the episode's summed step rewards.
+  struct Run {
+    double scraping_force_n = 0.0;
+    double reward = 0.0;
+    int scraping_frames = 0;
+    tasks::EpisodeStatus status = tasks::EpisodeStatus::kOk;
+  };
+  static Run run_with(const Eigen::Vector3d& correction_m, std::uint64_t seed) {
+    tasks::ScrapeControl c(*skill_, scene::load_scene("scrape"));
+    c.reset(Eigen::VectorXd::Zero(skill_->feedback_size()), seed);
+    Run r;
+    while (!c.done()) {
+      const tasks::ScrapeStep s = c.step(correction_m);
+      r.reward += s.reward;
+      if (s.frames == 1 && c.action_phase() == 1) {
+        r.scraping_force_n += c.frame().normal_force_n[0] + c.frame().normal_force_n[1];
+        ++r.scraping_frames;
+      }
+    }
+    r.status = c.status();
+    if (r.scraping_frames > 0) r.scraping_force_n /= r.scraping_frames;
+    return r;
+  }
+  static tasks::Skill* skill_;
+};
+tasks::Skill* ScrapeControlTest::skill_ = nullptr;
+
+TEST_F(ScrapeControlTest, EveryStepIsOneFrameOfControlAndTheStepRewardsAddUpToTheEpisodeRunners) {
+  tasks::ScrapeControl c(*skill_, scene::load_scene("scrape-elevated"));
+  const Eigen::VectorXd theta = Eigen::VectorXd::Constant(skill_->feedback_size(), 0.3);
+  c.reset(theta, 5);
+  const int per_frame = c.sensor().steps_per_frame();
+  ASSERT_EQ(per_frame, 20);  // 1 kHz physics, 50 Hz frames
+  double summed = 0.0;
+  int steps = 0;
+  while (!c.done()) {
+    const long long before = c.control_steps();
+    const tasks::ScrapeStep s = c.step();
+    summed += s.reward;
+    ++steps;
+    if (!s.done) {
+      EXPECT_EQ(s.frames, 1);
+      EXPECT_EQ(c.control_steps() - before, per_frame) << "step " << steps;
+    }
+  }
+  ASSERT_EQ(c.status(), tasks::EpisodeStatus::kOk) << c.message();
+  EXPECT_EQ(c.control_steps(), c.total_control_steps());
+  EXPECT_EQ(c.frames(), c.total_control_steps() / per_frame);
+  EXPECT_EQ(steps, (c.total_control_steps() + per_frame - 1) / per_frame);
+  const tasks::EpisodeResult whole = tasks::EpisodeRunner(*skill_, scene::load_scene("scrape-elevated")).run(theta, 5);
+  EXPECT_EQ(whole.frames, c.frames());
+  EXPECT_LT(whole.reward, -1.0);  // the raised table is felt: not a trivial zero
+  EXPECT_NEAR(summed, whole.reward, 1e-9 * std::abs(whole.reward));
+}
+
+TEST_F(ScrapeControlTest, PressingTheTargetDownPressesTheToolHarderAndLiftingItLosesTheContact) {
+  const Run plain = run_with(Eigen::Vector3d::Zero(), 3);
+  const Run down = run_with(Eigen::Vector3d(0, 0, -0.01), 3);
+  const Run up = run_with(Eigen::Vector3d(0, 0, 0.02), 3);
+  ASSERT_EQ(plain.status, tasks::EpisodeStatus::kOk);
+  ASSERT_GT(plain.scraping_frames, 50);
+  EXPECT_GT(plain.scraping_force_n, 0.5);                       // the blade is on the table
+  EXPECT_GT(down.scraping_force_n, 1.2 * plain.scraping_force_n);
+  EXPECT_LT(up.scraping_force_n, 0.5 * plain.scraping_force_n);
+  // Both corrections move the sensation away from the demonstrated one.
+  EXPECT_LT(down.reward, plain.reward);
+  EXPECT_LT(up.reward, plain.reward);
+}
+
+TEST_F(ScrapeControlTest, CorrectionsAreClampedToTheirBound) {
+  tasks::ScrapeControl a(*skill_, scene::load_scene("scrape"));
+  tasks::ScrapeControl b(*skill_, scene::load_scene("scrape"));
+  a.set_max_correction_m(0.005);
+  b.set_max_correction_m(0.005);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(skill_->feedback_size());
+  a.reset(zero, 9);
+  b.reset(zero, 9);
+  for (int i = 0; i < 40; ++i) {
+    (void)a.step(Eigen::Vector3d(1.0, -1.0, 0.3));
+    (void)b.step(Eigen::Vector3d(0.005, -0.005, 0.005));
+  }
+  EXPECT_EQ(a.world().state_vector(), b.world().state_vector());
+  EXPECT_NEAR((a.target().translation() - a.dmp_position_m()).norm(), 0.005 * std::sqrt(3.0), 1e-12);
+}
+
+TEST_F(ScrapeControlTest, TheActionPhaseRunsThroughThePhasesInOrder) {
+  tasks::ScrapeControl c(*skill_, scene::load_scene("scrape"));
+  c.reset(Eigen::VectorXd::Zero(skill_->feedback_size()), 1);
+  EXPECT_EQ(c.action_phase(), 0);
+  EXPECT_DOUBLE_EQ(c.phase_z(), 1.0);
+  int last = 0;
+  std::vector<int> seen(static_cast<std::size_t>(skill_->phase_count()), 0);
+  while (!c.done()) {
+    (void)c.step();
+    const int p = c.action_phase();
+    ASSERT_GE(p, last);
+    last = p;
+    if (p < skill_->phase_count()) ++seen[static_cast<std::size_t>(p)];
+  }
+  for (int s = 0; s < skill_->phase_count(); ++s) EXPECT_GT(seen[static_cast<std::size_t>(s)], 10) << "phase " << s;
+  EXPECT_LT(c.phase_z(), 0.1);
+}
+
+TEST_F(ScrapeControlTest, RejectsBadUse) {
+  tasks::ScrapeControl c(*skill_, scene::load_scene("scrape"));
+  EXPECT_THROW((void)c.step(), InputError);  // before reset
+  EXPECT_THROW(c.reset(Eigen::VectorXd::Zero(3), 1), InputError);
+  EXPECT_THROW(c.set_max_correction_m(-1.0), InputError);
+  c.reset(Eigen::VectorXd::Zero(skill_->feedback_size()), 1);
+  EXPECT_THROW((void)c.step(Eigen::Vector3d(0, std::nan(""), 0)), InputError);
+  while (!c.done()) (void)c.step();
+  EXPECT_THROW((void)c.step(), InputError);  // after the end
+  scene::SceneSpec empty_hand = scene::load_scene("scrape");
+  empty_hand.objects.clear();
+  EXPECT_THROW(tasks::ScrapeControl(*skill_, empty_hand), InputError);
+}
+
+}  // namespace
+}  // namespace tactus
