@@ -12,6 +12,7 @@
 #include "engine/scene/scene_spec.hpp"
 #include "engine/sensors/tactile_sensor.hpp"
 #include "engine/tasks/demonstration.hpp"
+#include "engine/tasks/episode.hpp"
 #include "engine/tasks/learning.hpp"
 #include "engine/tasks/reproduction.hpp"
 #include "engine/tasks/skill.hpp"
@@ -128,6 +129,23 @@ tasks::Skill bench_skill(const Options& o) {
   return tasks::build_skill(demos, names, tasks::SkillBuildOptions{});
 }
 
+// The episode runner's CPU cost per tactile frame (20 ms of simulated closed-loop control) on
+// scrape-elevated without feedback: the figure a Python environment step is compared with
+// (bench/python_env_step.py).
+Figure scrape_episode_frame_us(const Options& o) {
+  const tasks::Skill skill = bench_skill(o);
+  const tasks::EpisodeRunner runner(skill, scene::load_scene("scrape-elevated"));
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(skill.feedback_size());
+  const Clock clock;
+  long long frames = 0, episodes = 0;
+  while (clock.cpu_s() < o.budget_s || episodes == 0) {
+    frames += runner.run(zero, static_cast<std::uint64_t>(1 + episodes)).frames;
+    ++episodes;
+  }
+  return {1e6 * clock.cpu_s() / static_cast<double>(frames), 1e6 * clock.wall_s() / static_cast<double>(frames),
+          {{"episodes", episodes}, {"frames", frames}}};
+}
+
 // One learning run of the thesis's size (6 updates x 20 episodes, plus the evaluation set and the
 // zero-feedback baseline) on scrape-elevated with `threads` workers. Per-core figures use the
 // process's CPU time, since the episodes run on worker threads.
@@ -166,6 +184,8 @@ std::vector<Measurement> measurements() {
        [](const Options& o) { return scene_rtf("grasp", false, o.budget_s); }},
       {"tactile_frame_us", "us per frame", "one frame of both 8x8 pads, held spatula (target 100)",
        [](const Options& o) { return tactile_frame_us(o.budget_s); }},
+      {"scrape_episode_frame_us", "us per frame", "one 20 ms frame of a scrape-elevated episode (EpisodeRunner, no feedback)",
+       scrape_episode_frame_us},
       {"learning_run_s", "s per run", "one 6 x 20 REPS run on scrape-elevated (target 20 on 2 cores)", learning_run},
   };
 }
@@ -182,7 +202,7 @@ Command bench_command() {
                    "suite (build/release/tactus-bench) measures the algorithms in detail.",
                    {{"--seconds", "S", "CPU time per measurement, 0.1 .. 60 (default 2)"},
                     {"--only", "NAME", "run one measurement"},
-                    {"--skill", "SKILL", "skill file for learning_run_s (default: build one)"},
+                    {"--skill", "SKILL", "skill file for learning_run_s and scrape_episode_frame_us (default: build one)"},
                     {"--threads", "T", "worker threads of learning_run_s, 1 .. 256 (default 2)"},
                     {"--json", "", "print one JSON object"}}};
   return {spec, [](const Args& args) {
