@@ -210,7 +210,6 @@ std::vector<Measurement> measurements() {
        scrape_episode_frame_us},
       {"step20_tactile_loop", "us per iteration", "scrape scene: 20 physics steps, then a copy of the latest tactile frame (bench/python_loop.py runs it in Python)",
        [](const Options& o) { return step20_tactile_loop_us(o.budget_s); }},
->>>>>>> py
       {"learning_run_s", "s per run", "one 6 x 20 REPS run on scrape-elevated (target 20 on 2 cores)", learning_run},
   };
 }
