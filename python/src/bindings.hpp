@@ -17,6 +17,7 @@ void bind_localization(py::module_& m);  // bind_localization.cpp: localization 
 void bind_tasks(py::module_& m);         // bind_tasks.cpp: skill build, learn
 void bind_tactile(py::module_& m);       // bind_tactile.cpp: similarity, normalization, alignment, PCA, phases, DTW
 void bind_io(py::module_& m);            // bind_io.cpp: recordings, grasp datasets
+void bind_control(py::module_& m);       // bind_control.cpp: envs.ScrapeControl, ScrapeEpisodes, InHandPoseTrial (tactus.envs)
 
 // Argument checks before values reach C++, worded like the CLI's ("NAME: 'V' is out of range;
 // allowed: LO .. HI"), raised as ValueError.

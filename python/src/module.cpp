@@ -11,4 +11,5 @@ PYBIND11_MODULE(_core, m) {
   tactus::python::bind_localization(m);
   tactus::python::bind_tasks(m);
   tactus::python::bind_io(m);
+  tactus::python::bind_control(m);
 }

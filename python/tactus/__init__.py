@@ -20,6 +20,9 @@ from . import _core  # noqa: E402
 from ._core import Body, Gripper, Layout, Pose, Scene, TactileFrame, World, object_names  # noqa: E402
 from ._world import GraspResult, grasp  # noqa: E402
 from .learning import learn  # noqa: E402
+from ._env_registration import register_all as _register_envs  # noqa: E402
+
+_register_envs()  # gymnasium.make("tactus/TactileScrape-v0") after `import tactus` (tactus.envs)
 
 __all__ = [
     "Body", "Gripper", "GraspResult", "Layout", "Pose", "Scene", "TactileFrame", "World",
