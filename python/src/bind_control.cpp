@@ -5,6 +5,7 @@
 //                   (TactileScrapeWeights-v0)
 //   InHandPoseTrial tasks::random_grasp, one grasp at a random pose per reset (InHandPose-v0)
 // Every call that simulates releases the GIL; arrays handed to Python are new owned copies.
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 

@@ -34,10 +34,10 @@ class ScrapeControlTest : public ::testing::Test {
   }
   static void TearDownTestSuite() { delete skill_; }
 
-  // Mean normal force on both pads over the frames of the skill's middle (scraping) phase, with
-  // a constant target correction; also the episode's summed step rewards.
+  // Mean hand height over the frames of the skill's middle (scraping) phase, with a constant
+  // target correction; also the episode's summed step rewards.
   struct Run {
-    double scraping_force_n = 0.0;
+    double scraping_hand_z_m = 0.0;
     double reward = 0.0;
     int scraping_frames = 0;
     tasks::EpisodeStatus status = tasks::EpisodeStatus::kOk;
@@ -50,12 +50,12 @@ class ScrapeControlTest : public ::testing::Test {
       const tasks::ScrapeStep s = c.step(correction_m);
       r.reward += s.reward;
       if (s.frames == 1 && c.action_phase() == 1) {
-        r.scraping_force_n += c.frame().normal_force_n[0] + c.frame().normal_force_n[1];
+        r.scraping_hand_z_m += c.hand_pose().translation().z();
         ++r.scraping_frames;
       }
     }
     r.status = c.status();
-    if (r.scraping_frames > 0) r.scraping_force_n /= r.scraping_frames;
+    if (r.scraping_frames > 0) r.scraping_hand_z_m /= r.scraping_frames;
     return r;
   }
   static tasks::Skill* skill_;
@@ -90,16 +90,20 @@ TEST_F(ScrapeControlTest, EveryStepIsOneFrameOfControlAndTheStepRewardsAddUpToTh
   EXPECT_NEAR(summed, whole.reward, 1e-9 * std::abs(whole.reward));
 }
 
-TEST_F(ScrapeControlTest, PressingTheTargetDownPressesTheToolHarderAndLiftingItLosesTheContact) {
+TEST_F(ScrapeControlTest, ALoweredTargetIsStoppedByTheTableAndFeltARaisedOneLiftsTheHand) {
   const Run plain = run_with(Eigen::Vector3d::Zero(), 3);
   const Run down = run_with(Eigen::Vector3d(0, 0, -0.01), 3);
   const Run up = run_with(Eigen::Vector3d(0, 0, 0.02), 3);
   ASSERT_EQ(plain.status, tasks::EpisodeStatus::kOk);
+  ASSERT_EQ(down.status, tasks::EpisodeStatus::kOk);
   ASSERT_GT(plain.scraping_frames, 50);
-  EXPECT_GT(plain.scraping_force_n, 0.5);                       // the blade is on the table
-  EXPECT_GT(down.scraping_force_n, 1.2 * plain.scraping_force_n);
-  EXPECT_LT(up.scraping_force_n, 0.5 * plain.scraping_force_n);
-  // Both corrections move the sensation away from the demonstrated one.
+  // While scraping the blade rests on the table: a target 1 cm lower moves the hand down by
+  // less than 3 mm (the table carries the extra push) ...
+  EXPECT_LT(down.scraping_hand_z_m, plain.scraping_hand_z_m);
+  EXPECT_GT(down.scraping_hand_z_m, plain.scraping_hand_z_m - 0.003);
+  // ... while a target 2 cm higher lifts it freely by most of that.
+  EXPECT_GT(up.scraping_hand_z_m, plain.scraping_hand_z_m + 0.008);
+  // Both move the sensation away from the demonstrated one: the step rewards say so.
   EXPECT_LT(down.reward, plain.reward);
   EXPECT_LT(up.reward, plain.reward);
 }
