@@ -53,8 +53,9 @@ def test_gymnasiums_checker_passes(name):
         warnings.simplefilter("always")
         check_env(env)
     messages = [str(w.message) for w in caught]
-    if name == "TactileScrapeWeights-v0":
-        # The action is the thesis's raw feedback weights in [-10, 10], not a normalized box.
+    if name != "TactileScrape-v0":
+        # Their actions are in the problem's own units (the thesis's feedback weights; cm and
+        # degrees of a pose estimate), not a box normalized to [-1, 1].
         messages = [m for m in messages if "symmetric and normalized" not in m]
     assert messages == []
     env.close()
@@ -81,16 +82,17 @@ def test_scrape_with_zero_corrections_is_the_episode_learn_runs():
     weights = tactus.envs.make("TactileScrapeWeights-v0", scene="scrape-ramp").unwrapped
     _, info = scrape.reset(seed=3)
     weights.reset(seed=3)
-    total, steps, done = 0.0, 0, False
+    total, steps, frames, done = 0.0, 0, 0, False
     while not done:
         obs, reward, done, truncated, step_info = scrape.step(np.zeros(3))
         assert not truncated
         total += reward
         steps += 1
+        frames += step_info["frames"]
     _, episode_reward, terminated, _, w_info = weights.step(theta)
     assert terminated and w_info["engine_seed"] == info["engine_seed"]
     assert w_info["status"] == step_info["status"] == "ok"
-    assert steps == w_info["frames"]
+    assert frames == w_info["frames"] and steps in (frames, frames + 1)  # the last step may end between frames
     assert episode_reward < -1.0
     assert total == pytest.approx(episode_reward, rel=1e-9)
     assert step_info["episode_reward"] == episode_reward  # the same sum, bit for bit
@@ -192,15 +194,17 @@ def test_bad_arguments_raise_value_or_type_errors():
     with pytest.raises(ValueError, match="unknown environment"):
         tactus.envs.make("Nope-v0")
     with pytest.raises(ValueError, match="render_mode"):
-        tactus.envs.make("TactileScrape-v0", render_mode="human")
+        tactus.envs.TactileScrapeEnv(render_mode="ansi")
     with pytest.raises(ValueError, match="max_correction_m"):
         tactus.envs.make("TactileScrape-v0", max_correction_m=5.0)
     with pytest.raises(TypeError, match="max_correction_m"):
         tactus.envs.make("TactileScrape-v0", max_correction_m="big")
     with pytest.raises(ValueError, match="feedback_weights"):
         tactus.envs.make("TactileScrape-v0", feedback_weights=np.zeros(5))
-    with pytest.raises(ValueError, match="no object held in the hand"):
-        tactus.envs.make("TactileScrape-v0", scene="grasp")
+    with pytest.raises(ValueError, match="scrape-elevated"):  # the message lists the known scenes
+        tactus.envs.make("TactileScrape-v0", scene="no-such-scene")
+    with pytest.raises(TypeError, match="scene"):
+        tactus.envs.make("TactileScrape-v0", scene=3)
     with pytest.raises(ValueError, match="known"):
         tactus.envs.make("InHandPose-v0", objects=["anvil"]).reset(seed=0)
     env = tactus.envs.make("TactileScrape-v0").unwrapped
