@@ -46,7 +46,7 @@ def plot(header, frames, pressure, out):
             axes[row, p].set_ylabel("row")
     fig.colorbar(im, ax=axes[:, :pads].ravel().tolist(), shrink=0.8)
     axes[0, pads].plot(frames["t"], frames["normal_force_total_n"])
-    axes[0, pads].set_title("normal force, both pads (N)")
+    axes[0, pads].set_title("normal force on the pads, sum (N)")
     axes[0, pads].set_xlabel("t (s)")
     axes[1, pads].plot(frames["t"], frames["hand_z_m"])
     axes[1, pads].set_title("hand height (m)")

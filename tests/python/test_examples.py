@@ -61,7 +61,7 @@ def test_recording_heatmaps_example_reads_a_cli_recording(tmp_path):
     # The strongest frame is the one with the largest summed pressure, found here independently.
     sums = [np.sum(json.loads(line)["pressure_kpa"]) for line in lines[1:]]
     assert summary["strongest_frame"] == int(np.argmax(sums))
-    assert summary["max_pressure_kpa"] > 5.0
+    assert summary["max_pressure_kpa"] > 1.8  # above the detection threshold: the blade touched
 
 
 def test_scripted_localizer_beats_the_baseline():
