@@ -6,7 +6,8 @@
 Both figures are CPU time of this process (time.process_time: robust on a shared machine), on the
 same scene, skill and world seeds: the environment stepped with zero corrections through
 gymnasium.make's wrappers, and tasks::EpisodeRunner::run (tactus-headless learn's episodes)
-called once per episode from Python. Prints one JSON object; `ratio` is env step / runner frame.
+called once per episode from Python with the episode's engine seed, the two interleaved episode by
+episode. Prints one JSON object; `ratio` is env step / runner frame (total CPU over all episodes).
 """
 import argparse
 import json
@@ -20,33 +21,25 @@ from tactus import _core
 from tactus.envs import _common
 
 
-def env_steps(scene, skill, seeds):
-    env = tactus.envs.make("TactileScrape-v0", scene=scene, skill=skill)
+def env_episode(env, seed):
+    """(CPU s, steps, engine seed) of one episode with zero corrections."""
     zero = np.zeros(3)
-    steps, cpu = 0, 0.0
-    for s in seeds:
-        env.reset(seed=int(s))
-        done = False
-        t0 = time.process_time()
-        while not done:
-            _, _, terminated, truncated, _ = env.step(zero)
-            done = terminated or truncated
-            steps += 1
-        cpu += time.process_time() - t0
-    env.close()
-    return cpu, steps
+    _, info = env.reset(seed=seed)
+    steps, done = 0, False
+    t0 = time.process_time()
+    while not done:
+        _, _, terminated, truncated, _ = env.step(zero)
+        done = terminated or truncated
+        steps += 1
+    return time.process_time() - t0, steps, info["engine_seed"]
 
 
-def runner_frames(scene, skill, seeds):
-    runner = _core.envs.ScrapeEpisodes(_common.skill_path(skill), scene)
+def runner_episode(runner, engine_seed):
+    """(CPU s, frames) of the same episode run by tasks::EpisodeRunner in one call."""
     theta = np.zeros(runner.feedback_size)
-    frames, cpu = 0, 0.0
-    for s in seeds:
-        t0 = time.process_time()
-        r = runner.run(theta, int(s))
-        cpu += time.process_time() - t0
-        frames += r["frames"]
-    return cpu, frames
+    t0 = time.process_time()
+    r = runner.run(theta, engine_seed)
+    return time.process_time() - t0, r["frames"]
 
 
 def main(argv=None):
@@ -54,17 +47,25 @@ def main(argv=None):
     p.add_argument("--episodes", type=int, default=3)
     p.add_argument("--scene", default="scrape-elevated")
     p.add_argument("--skill", default=None)
-    p.add_argument("--repeat", type=int, default=2, help="alternate the two measurements this often; best of each")
+    p.add_argument("--repeat", type=int, default=2, help="rounds over the episodes' seeds")
     a = p.parse_args(argv)
-    seeds = range(1, a.episodes + 1)
-    env_best, run_best = float("inf"), float("inf")
+    env = tactus.envs.make("TactileScrape-v0", scene=a.scene, skill=a.skill)
+    runner = _core.envs.ScrapeEpisodes(_common.skill_path(a.skill), a.scene)
+    # Interleaved episode by episode on the same worlds, so a change of the machine's load hits both.
+    env_cpu = run_cpu = 0.0
+    env_steps = run_frames = 0
+    ratios = []
     for _ in range(a.repeat):
-        cpu, steps = env_steps(a.scene, a.skill, seeds)
-        env_best = min(env_best, 1e6 * cpu / steps)
-        cpu, frames = runner_frames(a.scene, a.skill, seeds)
-        run_best = min(run_best, 1e6 * cpu / frames)
-    out = {"env_step_cpu_us": env_best, "runner_frame_cpu_us": run_best, "ratio": env_best / run_best,
-           "episodes": a.episodes, "steps_per_episode": steps // a.episodes, "scene": a.scene, "target_ratio": 1.15}
+        for seed in range(1, a.episodes + 1):
+            cpu, steps, engine_seed = env_episode(env, seed)
+            rcpu, frames = runner_episode(runner, engine_seed)
+            env_cpu, env_steps, run_cpu, run_frames = env_cpu + cpu, env_steps + steps, run_cpu + rcpu, run_frames + frames
+            ratios.append((cpu / steps) / (rcpu / frames))
+    env.close()
+    env_us, run_us = 1e6 * env_cpu / env_steps, 1e6 * run_cpu / run_frames
+    out = {"env_step_cpu_us": env_us, "runner_frame_cpu_us": run_us, "ratio": env_us / run_us,
+           "ratio_median_of_episodes": float(np.median(ratios)), "episodes": len(ratios), "scene": a.scene,
+           "target_ratio": 1.15}
     print(json.dumps(out))
     return out
 

@@ -10,6 +10,9 @@
 #include <pybind11/stl.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -39,9 +42,17 @@ namespace {
 
 using F32Array = py::array_t<float>;
 
+// Observations must lie in their Box: a value is clamped to [lo, hi], NaN becomes 0 (a diverged
+// world's last state), so the environments need no numpy pass over them (that cost more than the
+// copy itself).
+float bounded(double v, double lo, double hi) {
+  if (std::isnan(v)) return 0.0f;
+  return static_cast<float>(std::clamp(v, lo, hi));
+}
+
 // The images of a frame as a new (pads, rows, cols) float32 array; ValueError for pads of
 // different shapes (a Box space needs one shape).
-F32Array pressure_array(const TactileImage& image) {
+F32Array pressure_array(const TactileImage& image, double max_kpa) {
   const SensorLayout& l = *image.layout;
   const int rows = l.pads.front().rows, cols = l.pads.front().cols;
   for (const auto& p : l.pads) {
@@ -49,27 +60,28 @@ F32Array pressure_array(const TactileImage& image) {
   }
   F32Array out({l.pad_count(), rows, cols});
   float* dst = out.mutable_data();
-  for (Eigen::Index i = 0; i < image.pressure_kpa.size(); ++i) dst[i] = static_cast<float>(image.pressure_kpa[i]);
+  for (Eigen::Index i = 0; i < image.pressure_kpa.size(); ++i) dst[i] = bounded(image.pressure_kpa[i], 0.0, max_kpa);
   return out;
 }
 
 template <typename Vec>
-F32Array f32(const Vec& v) {
+F32Array f32(const Vec& v, double lo = -std::numeric_limits<double>::infinity(),
+             double hi = std::numeric_limits<double>::infinity()) {
   F32Array out(static_cast<py::ssize_t>(v.size()));
   float* dst = out.mutable_data();
-  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(v.size()); ++i) dst[i] = static_cast<float>(v[i]);
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(v.size()); ++i) dst[i] = bounded(v[i], lo, hi);
   return out;
 }
 
 // Position (m) then unit quaternion (w, x, y, z) with w >= 0.
-F32Array pose7(const Eigen::Isometry3d& T) {
+F32Array pose7(const Eigen::Isometry3d& T, double bound) {
   Eigen::Quaterniond q(T.rotation());
   q.normalize();
   if (q.w() < 0) q.coeffs() = -q.coeffs();
   const Eigen::Vector3d p = T.translation();
   const double v[7] = {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
   F32Array out(7);
-  for (int i = 0; i < 7; ++i) out.mutable_data()[i] = static_cast<float>(v[i]);
+  for (int i = 0; i < 7; ++i) out.mutable_data()[i] = bounded(v[i], -bound, bound);
   return out;
 }
 
@@ -139,14 +151,14 @@ struct PyScrapeControl {
   std::unique_ptr<tasks::ScrapeControl> control;
 };
 
-py::dict scrape_observation(tasks::ScrapeControl& c) {
+py::dict scrape_observation(tasks::ScrapeControl& c, double position_bound_m, double component_bound) {
   py::dict obs;
-  obs["pressure_kpa"] = pressure_array(c.frame().pressure);
-  obs["hand_pose"] = pose7(c.hand_pose());
-  obs["phase"] = f32(Eigen::Matrix<double, 1, 1>(c.phase_z()));
+  obs["pressure_kpa"] = pressure_array(c.frame().pressure, c.scene().tactile.electronics.saturation_kpa);
+  obs["hand_pose"] = pose7(c.hand_pose(), position_bound_m);
+  obs["phase"] = f32(Eigen::Matrix<double, 1, 1>(c.phase_z()), 0.0, 1.0);
   obs["action_phase"] = py::int_(c.action_phase());
-  obs["desired"] = f32(c.desired());
-  obs["sensed"] = f32(c.sensed());
+  obs["desired"] = f32(c.desired(), -component_bound, component_bound);
+  obs["sensed"] = f32(c.sensed(), -component_bound, component_bound);
   return obs;
 }
 
@@ -183,7 +195,10 @@ void bind_scrape_control(py::module_& m) {
             return py::make_tuple(s.reward, s.frames, s.done);
           },
           py::arg("correction_m"), "(reward, frames, done) of one frame's control; the correction in metres")
-      .def("observation", [](PyScrapeControl& p) { return scrape_observation(*p.control); })
+      .def("observation", [](PyScrapeControl& p, double position_bound_m, double component_bound) {
+             return scrape_observation(*p.control, position_bound_m, component_bound);
+           }, py::arg("position_bound_m"), py::arg("component_bound"),
+           "new float32 arrays, each value clamped to its bound (NaN: 0)")
       .def("render", [](PyScrapeControl& p, int width, int height) {
              return render_or_throw(p.control->started() ? &p.control->world() : nullptr,
                                     p.control->started() ? &p.control->frame() : nullptr, width, height,
@@ -305,11 +320,14 @@ void bind_inhand_pose(py::module_& m) {
              if (!p.grasp) value_error("tactus.envs.InHandPose-v0: observation before reset()");
              const sensors::TactileFrame& f = p.grasp->session.frame;
              py::dict obs;
-             obs["pressure_kpa"] = pressure_array(f.pressure);
-             obs["opening_m"] = f32(Eigen::Matrix<double, 1, 1>(f.opening_m));
+             const auto& t = p.base.tactile;
+             obs["pressure_kpa"] = pressure_array(f.pressure, t.electronics.saturation_kpa);
+             obs["opening_m"] = f32(Eigen::Matrix<double, 1, 1>(f.opening_m), 0.0, t.opening_range_m);
              F32Array accel({2, 3});
              for (int j = 0; j < 2; ++j) {
-               for (int k = 0; k < 3; ++k) accel.mutable_data()[j * 3 + k] = static_cast<float>(f.accel_g[static_cast<std::size_t>(j)][k]);
+               for (int k = 0; k < 3; ++k) {
+                 accel.mutable_data()[j * 3 + k] = bounded(f.accel_g[static_cast<std::size_t>(j)][k], -t.accel_range_g, t.accel_range_g);
+               }
              }
              obs["accel_g"] = accel;
              return obs;

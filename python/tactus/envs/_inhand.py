@@ -95,9 +95,6 @@ class InHandPoseEnv(gym.Env):
         return self._trial.render(*self._render_size)
 
     def _observation(self):
-        obs = self._trial.observation()
-        space = self.observation_space
-        for key in ("pressure_kpa", "opening_m", "accel_g"):
-            np.clip(obs[key], space[key].low, space[key].high, out=obs[key])
+        obs = self._trial.observation()  # clamped into the spaces' bounds in C++
         obs["object"] = np.int64(self._object)
         return obs

@@ -120,14 +120,10 @@ class TactileScrapeEnv(gym.Env):
 
     # ------------------------------------------------------------------ helpers
     def _observation(self):
-        obs = self._control.observation()
+        # Values come clamped into the spaces' bounds from C++ (a numpy pass here cost more than
+        # the copy itself).
+        obs = self._control.observation(POSITION_BOUND_M, COMPONENT_BOUND)
         obs["action_phase"] = np.int64(obs["action_phase"])
-        np.nan_to_num(obs["pressure_kpa"], copy=False, nan=0.0)
-        np.clip(obs["pressure_kpa"], 0.0, self.observation_space["pressure_kpa"].high, out=obs["pressure_kpa"])
-        for key, bound in (("hand_pose", POSITION_BOUND_M), ("desired", COMPONENT_BOUND), ("sensed", COMPONENT_BOUND)):
-            np.nan_to_num(obs[key], copy=False, nan=0.0, posinf=bound, neginf=-bound)
-            np.clip(obs[key], -bound, bound, out=obs[key])
-        np.clip(obs["phase"], 0.0, 1.0, out=obs["phase"])
         return obs
 
     def _info(self):
