@@ -11,6 +11,7 @@
 #include "engine/tasks/episode.hpp"
 #include "engine/tasks/scrape_control.hpp"
 #include "engine/tasks/skill.hpp"
+#include "tests/algorithms/dmp/allocation_counter.hpp"
 
 namespace tactus {
 namespace {
@@ -140,6 +141,18 @@ TEST_F(ScrapeControlTest, TheActionPhaseRunsThroughThePhasesInOrder) {
   }
   for (int s = 0; s < skill_->phase_count(); ++s) EXPECT_GT(seen[static_cast<std::size_t>(s)], 10) << "phase " << s;
   EXPECT_LT(c.phase_z(), 0.1);
+}
+
+TEST_F(ScrapeControlTest, AStepAllocatesNothing) {
+  if (!test::AllocationCounter::available()) GTEST_SKIP() << "malloc is interposed by a sanitizer";
+  tasks::ScrapeControl c(*skill_, scene::load_scene("scrape-elevated"));
+  c.reset(Eigen::VectorXd::Constant(skill_->feedback_size(), 0.2), 4);
+  for (int i = 0; i < 100; ++i) (void)c.step(Eigen::Vector3d(0.001, 0, -0.002));  // into the scraping contact
+  test::AllocationCounter counter;
+  counter.start();
+  for (int i = 0; i < 100; ++i) (void)c.step(Eigen::Vector3d(0.001, 0, -0.002));
+  EXPECT_EQ(counter.stop(), 0u) << "allocations in 100 steps (2 s of control)";
+  EXPECT_EQ(c.status(), tasks::EpisodeStatus::kOk);
 }
 
 TEST_F(ScrapeControlTest, RejectsBadUse) {
