@@ -92,7 +92,11 @@ def _run(args: argparse.Namespace) -> int:
         raise SweepError(f"{slurm_only[0]} is an option of --slurm")
     slurm = SlurmOptions(args.slurm_workers, args.partition, args.time, args.memory) if args.slurm else None
     if args.print_job_script:
-        with slurm_cluster(slurm, find_headless(args.headless)) as cluster:
+        from .spec import load_sweep
+
+        binary = find_headless(args.headless)
+        load_sweep(args.spec, binary)  # the same checks as a run
+        with slurm_cluster(slurm, binary) as cluster:
             print(cluster.job_script())
         return 0
     counts = run(args.spec, args.out, scheduler_file=args.scheduler_file, address=args.address,

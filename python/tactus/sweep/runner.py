@@ -7,6 +7,7 @@ import contextlib
 import dataclasses
 import datetime
 import os
+import shlex
 import sys
 import time
 from pathlib import Path
@@ -18,6 +19,8 @@ from .errors import SweepError
 from .headless import find_headless
 from .spec import Sweep, load_sweep
 from .store import OutputFolder, Results
+
+PACKAGE_PARENT = Path(__file__).resolve().parents[2]  # the folder holding tactus/ (PYTHONPATH entry)
 
 
 
@@ -37,10 +40,10 @@ def slurm_cluster(options: SlurmOptions, headless: str):
 
     kwargs: dict[str, Any] = dict(
         cores=1, processes=1, memory=options.memory, walltime=options.time,
-        job_name="tactus-sweep",
-        # Each job's command is one single-threaded process; Bullet keeps process-wide state.
-        worker_extra_args=["--nthreads", "1"],
-        job_script_prologue=[f"export TACTUS_HEADLESS={headless}"],
+        job_name="tactus-sweep",  # cores=1, processes=1: `--nthreads 1`, one job's command at a time
+        # The workers import tactus.sweep (Dask unpickles the job function there) from the shared build.
+        job_script_prologue=[f"export TACTUS_HEADLESS={shlex.quote(headless)}",
+                             f"export PYTHONPATH={shlex.quote(str(PACKAGE_PARENT))}${{PYTHONPATH:+:$PYTHONPATH}}"],
     )
     if options.partition:
         kwargs["queue"] = options.partition
@@ -121,7 +124,8 @@ def run(spec: str | os.PathLike, out: str | os.PathLike, *, scheduler_file: str 
         address: str | None = None, local_workers: int | None = None, slurm: SlurmOptions | None = None,
         headless: str | None = None, retries: int = 2, progress: TextIO | None = sys.stderr) -> dict[str, Any]:
     """Runs the jobs of sweep file `spec` that `out` does not hold complete yet. Returns the counts
-    {"total", "skipped", "ran", "done", "failed"}. Raises SweepError (a ValueError) on bad input,
+    {"total", "skipped", "ran", "done", "failed", "jobs_s"} (jobs_s: from the first job submitted to the
+    last one logged, without the cluster's start). Raises SweepError (a ValueError) on bad input,
     before any job starts."""
     if not isinstance(retries, int) or isinstance(retries, bool) or retries < 0:
         raise SweepError(f"retries: {retries!r} is not allowed; give an integer 0 or more")
@@ -142,15 +146,16 @@ def _run_locked(sweep: Sweep, folder: OutputFolder, binary: str, retries: int, p
     jobs_module.write_json_atomic(root / "sweep.json", {
         "spec": str(Path(sweep.path).resolve()), "kind": sweep.kind, "grid": list(sweep.grid_names),
         "headless": binary, "jobs": [j.to_dict() for j in sweep.jobs]})
-    folder.remove_stale_attempts()
     results = Results(root)
     try:
         ids = {j.id for j in sweep.jobs}
         folder.recover(results, ids)
         todo = [j for j in sweep.jobs if j.id not in results.done]
         before = len(sweep.jobs) - len(todo)
-        counts = {"total": len(sweep.jobs), "skipped": before, "ran": 0, "done": 0, "failed": 0}
+        counts: dict[str, Any] = {"total": len(sweep.jobs), "skipped": before, "ran": 0, "done": 0, "failed": 0,
+                                  "jobs_s": 0.0}
         if not todo:
+            folder.remove_stale_attempts()
             if progress is not None:
                 progress.write(f"sweep: all {len(sweep.jobs)} jobs are complete in {root}; nothing to run\n")
             return counts
@@ -160,6 +165,7 @@ def _run_locked(sweep: Sweep, folder: OutputFolder, binary: str, retries: int, p
             from distributed import as_completed
 
             cwd = os.getcwd()
+            t0 = time.monotonic()
             # The key is the job id: a job still running for a client that was killed is joined,
             # not started a second time.
             futures = [client.submit(jobs_module.run_job, job.to_dict(), str(root), binary, cwd,
@@ -176,11 +182,18 @@ def _run_locked(sweep: Sweep, folder: OutputFolder, binary: str, retries: int, p
                     counts["done"] += 1
                     bar.done += 1
                 else:
-                    results.append(_failed_record(job, fut.exception(), retries + 1))
+                    try:
+                        error = fut.exception()
+                    except BaseException as e:  # cancelled (the scheduler lost it): no exception to fetch
+                        error = e
+                    results.append(_failed_record(job, error, retries + 1))
                     counts["failed"] += 1
                     bar.failed += 1
                 fut.release()
                 bar.show(final=counts["ran"] == len(todo))
+            counts["jobs_s"] = time.monotonic() - t0
+        if counts["failed"] == 0:
+            folder.remove_stale_attempts()
         return counts
     finally:
         results.close()

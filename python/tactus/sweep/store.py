@@ -127,8 +127,8 @@ class OutputFolder:
         self._beat.start()
 
     def remove_stale_attempts(self) -> None:
-        """Attempts left by killed workers or clients: no client holds the folder now, so none is live
-        (a worker of an earlier client that still runs one only renames its own folder into place)."""
+        """Attempts left by killed workers, once every job is complete: one still running for a killed
+        client can only fail now (its folder is gone), and its job is complete already."""
         shutil.rmtree(self.root / "jobs" / ATTEMPTS, ignore_errors=True)
 
     def recover(self, results: Results, ids: set[str]) -> int:
