@@ -14,6 +14,7 @@ import pytest
 
 import tactus.sweep
 from tactus.sweep import SweepError
+from tactus.sweep.headless import command_info, parse_option_line
 from tactus.sweep.jobs import key_figures
 from tactus.sweep.spec import job_id, parse_range, sweep_from_dict
 from tactus.sweep.summary import mean_and_standard_error, summarize
@@ -101,6 +102,26 @@ def test_learning_runs_give_their_final_reward():
     assert figures["final_mean_reward"] == -1.5
     assert figures["improvement"] == 0.5
     assert figures["zero_feedback_mean_reward"] == -3.0
+
+
+@pytest.mark.parametrize("line,name,value,repeatable", [
+    ("  --json                  print one JSON object", "json", "", False),
+    ("  --count N               number of grasps", "count", "N", False),
+    ("  --scene NAME|PATH       a scene (repeatable)", "scene", "NAME|PATH", True),
+    ("  --localization voting|true-pose  first-image pose", "localization", "voting|true-pose", False),
+    ("  --abcdefghijklmnopqrstu help text", "abcdefghijklmnopqrstu", "", False),  # flag fills the column
+])
+def test_option_lines_of_help_text(line, name, value, repeatable):
+    opt = parse_option_line(line)
+    assert (opt.name, opt.value, opt.repeatable) == (name, value, repeatable)
+
+
+def test_option_table_read_from_the_binary():
+    learn = command_info(HEADLESS, "learn")
+    assert learn.options["scene"].repeatable and not learn.options["skill"].repeatable
+    assert learn.options["out"].value == "DIR" and learn.options["json"].is_switch
+    assert "help" not in learn.options
+    assert command_info(HEADLESS, "reproduce all").options["quick"].is_switch
 
 
 # ---------------------------------------------------------------- bad sweep files: exit 2, nothing started

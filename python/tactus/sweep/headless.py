@@ -91,7 +91,24 @@ def command_names(headless: str) -> tuple[str, ...]:
     return tuple(names)
 
 
-_OPTION_LINE = re.compile(r"^  --([a-z0-9][a-z0-9-]*)(?: (\S+))?(?:\s{2,}(.*))?$")
+_FLAG = re.compile(r"^  --([a-z0-9][a-z0-9-]*)")
+_HELP_COLUMN = 26  # help_text() in headless/cli.cpp pads "  --flag VALUE" to 26 characters
+
+
+def parse_option_line(line: str) -> Option | None:
+    """One line of a command's option list: "  --flag VALUE<padding>help" or "  --switch<padding>help"."""
+    m = _FLAG.match(line)
+    if not m:
+        return None
+    rest = line[m.end():]
+    value = ""
+    if rest.startswith(" ") and not rest.startswith("  "):
+        token = rest[1:].split(" ", 1)[0]
+        # A word right after one space is the value, unless it starts the help column (a flag
+        # exactly as wide as the padded column, followed by its help).
+        if m.end() + 1 < _HELP_COLUMN or rest[1 + len(token):].startswith("  "):
+            value = token
+    return Option(m.group(1), value, line.rstrip().endswith("(repeatable)"))
 
 
 @functools.lru_cache(maxsize=64)
@@ -109,8 +126,7 @@ def command_info(headless: str, kind: str) -> CommandInfo:
             continue
         if not in_options:
             continue
-        m = _OPTION_LINE.match(line)
-        if not m or m.group(1) == "help":
-            continue
-        options[m.group(1)] = Option(m.group(1), m.group(2) or "", (m.group(3) or "").endswith("(repeatable)"))
+        opt = parse_option_line(line)
+        if opt is not None and opt.name != "help":
+            options[opt.name] = opt
     return CommandInfo(kind, options)
