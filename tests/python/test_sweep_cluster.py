@@ -20,7 +20,7 @@ from test_sweep import HEADLESS, sweep_cli, write
 PACKAGE_PARENT = str(Path(tactus.sweep.__file__).resolve().parents[2])
 DASK = str(Path(sys.executable).with_name("dask"))
 SEEDS = [1, 2, 3, 4, 5]
-SPEC = 'kind = "grasps"\n[options]\nobject = "hammer"\ncount = 2\n[grid]\nseed = "1..5"\n'
+SPEC = 'kind = "grasps"\n[options]\nobject = "hammer"\ncount = 4\n[grid]\nseed = "1..5"\n'
 
 
 def wait_for(predicate, timeout_s, what):
@@ -116,7 +116,7 @@ def killed_sweep(cluster, tmp_path_factory):
                                         "--scheduler-file", str(cluster["scheduler_file"])])
         victim = cluster["workers"][0]
         in_flight = wait_for(lambda: attempts_on(out, victim.pid), 120, "a job on worker 0")
-        time.sleep(0.3)  # its tactus-headless is running (it writes the grasp file only at the end)
+        time.sleep(0.2)  # its tactus-headless is running (it writes the grasp file only at the end)
         victim.send_signal(signal.SIGKILL)
         victim.wait()
         killed_attempt = in_flight[0]
@@ -142,7 +142,7 @@ def test_every_job_completes_once_after_a_worker_is_killed(killed_sweep):
     assert killed_sweep["killed_id"] in ids
     for l in lines:
         assert [p.name for p in (out / "jobs" / l["id"]).iterdir()] == ["grasps.jsonl"]
-        assert l["figures"]["grasps"] == 2.0 and l["wall_s"] > 0 and l["cpu_s"] > 0
+        assert l["figures"]["grasps"] == 4.0 and l["wall_s"] > 0 and l["cpu_s"] > 0
     # The killed attempt's tactus-headless died with its worker: no orphan keeps writing there.
     wait_for(lambda: not commands_in(killed_sweep["killed_attempt"]), 10, "the killed job's command to end")
 
@@ -161,7 +161,7 @@ def test_job_files_equal_the_same_command_run_directly(killed_sweep, tmp_path):
             break
     for line in (next(l for l in result_lines(out) if l["id"] == killed_sweep["killed_id"]), other):
         direct = tmp_path / f"direct_{line['id']}.jsonl"
-        argv = [HEADLESS, "grasps", "--object", "hammer", "--count", "2", "--seed", line["grid"]["seed"],
+        argv = [HEADLESS, "grasps", "--object", "hammer", "--count", "4", "--seed", line["grid"]["seed"],
                 "--out", str(direct)]
         subprocess.run(argv, check=True, capture_output=True, timeout=300)
         assert (out / "jobs" / line["id"] / "grasps.jsonl").read_bytes() == direct.read_bytes()
@@ -188,7 +188,7 @@ def test_status_and_summary_of_the_finished_sweep(killed_sweep):
     assert summary.returncode == 0, summary.stderr
     groups = json.loads(summary.stdout)["groups"]
     assert [g["value"] for g in groups] == [str(s) for s in SEEDS]
-    assert all(g["figures"]["grasps"]["mean"] == 2.0 for g in groups)
+    assert all(g["figures"]["grasps"]["mean"] == 4.0 for g in groups)
     assert "sweep: 5/5 done, 0 failed" in killed_sweep["log"]
 
 
