@@ -27,13 +27,14 @@ class JobFailed(RuntimeError):
     """The command exited with an error (Dask retries it, then reports it as failed)."""
 
 
-def write_json_atomic(path: Path, data: Any) -> None:
+def write_json_atomic(path: Path, data: Any, durable: bool = True) -> None:
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     with open(tmp, "w", encoding="utf-8") as f:
         json.dump(data, f, sort_keys=True)
         f.write("\n")
-        f.flush()
-        os.fsync(f.fileno())
+        if durable:
+            f.flush()
+            os.fsync(f.fileno())
     os.replace(tmp, path)
 
 
@@ -139,7 +140,7 @@ def run_job(job: dict[str, Any], root: str, headless: str, cwd: str) -> dict[str
     started = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
     write_json_atomic(attempt / "attempt.json",
                       {"id": jid, "host": socket.gethostname(), "pid": os.getpid(), "worker": worker,
-                       "started": started})
+                       "started": started}, durable=False)  # for `status` and tests only
     out_dir = attempt / "out"
     out_dir.mkdir()
     out_path = None if job["out"] is None else str(out_dir / job["out"]) if job["out"] else str(out_dir)

@@ -113,7 +113,7 @@ class OutputFolder:
 
     def _write_client(self) -> None:
         write_json_atomic(self.root / "client.json",
-                          {"host": socket.gethostname(), "pid": os.getpid(), "updated": time.time()})
+                          {"host": socket.gethostname(), "pid": os.getpid(), "updated": time.time()}, durable=False)
 
     def _heartbeat(self) -> None:
         while not self._stop.wait(HEARTBEAT_S):
