@@ -156,6 +156,9 @@ def test_bad_command_line_options_exit_2(tmp_path):
     assert sweep_cli("run", spec, "--out", tmp_path / "o", "--partition", "p").returncode == 2
     assert sweep_cli("run", spec, "--out", tmp_path / "o", "--slurm", "--time", "soon").returncode == 2
     assert sweep_cli("run", spec, "--out", tmp_path / "o", "--headless", tmp_path / "none").returncode == 2
+    missing = sweep_cli("run", spec, "--out", tmp_path / "o", "--scheduler-file", tmp_path / "none.json")
+    assert missing.returncode == 2 and "--scheduler-file" in missing.stderr
+    assert not (tmp_path / "o").exists()
     status = sweep_cli("status", tmp_path / "nothing")
     assert status.returncode == 2 and "sweep.json" in status.stderr
 
@@ -164,6 +167,8 @@ def test_python_api_raises_value_error(tmp_path):
     with pytest.raises(ValueError, match="objekt"):
         tactus.sweep.run(write(tmp_path / "s.toml", 'kind = "grasps"\n[options]\nobjekt = 1\n'),
                          tmp_path / "o", headless=HEADLESS)
+    with pytest.raises(ValueError, match="local-workers"):
+        tactus.sweep.run(tmp_path / "s.toml", tmp_path / "o", headless=HEADLESS, local_workers=0)
     with pytest.raises(ValueError, match="retries"):
         tactus.sweep.run(tmp_path / "s.toml", tmp_path / "o", headless=HEADLESS, retries=-1)
 

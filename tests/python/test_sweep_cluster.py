@@ -212,3 +212,23 @@ def test_interrupted_client_loses_only_jobs_in_flight(cluster, tmp_path):
     lines = result_lines(out)
     assert len(lines) == 3 and len({l["id"] for l in lines}) == 3
     assert first <= {l["id"] for l in lines}
+
+
+def test_ctrl_c_exits_130_and_a_rerun_finishes(cluster, tmp_path):
+    spec = write(tmp_path / "s.toml", 'kind = "grasps"\n[options]\nobject = "hammer"\ncount = 1\n[grid]\nseed = [10, 11, 12]\n')
+    out = tmp_path / "out"
+    procs = Processes(tmp_path)
+    try:
+        client = procs.start("client", [sys.executable, "-m", "tactus.sweep", "run", str(spec), "--out", str(out),
+                                        "--scheduler-file", str(cluster["scheduler_file"])])
+        wait_for(lambda: (out / "client.json").exists(), 120, "the client to start its jobs")
+        client.send_signal(signal.SIGINT)
+        assert client.wait(timeout=60) == 130
+    finally:
+        procs.kill_all()
+    assert "interrupted" in (tmp_path / "client.log").read_text()
+    assert not (out / "client.json").exists()  # the client said goodbye: status counts nothing as running
+    assert json.loads(sweep_cli("status", out, "--json").stdout)["running"] == 0
+    done = sweep_cli("run", spec, "--out", out, "--scheduler-file", cluster["scheduler_file"])
+    assert done.returncode == 0, done.stderr
+    assert sorted(int(l["grid"]["seed"]) for l in result_lines(out)) == [10, 11, 12]

@@ -52,22 +52,39 @@ def slurm_cluster(options: SlurmOptions, headless: str):
     return SLURMCluster(**kwargs)
 
 
+def check_cluster_choice(*, scheduler_file: str | None, address: str | None, local_workers: int | None,
+                         slurm: SlurmOptions | None) -> None:
+    chosen = [name for name, v in (("--scheduler-file", scheduler_file), ("--address", address),
+                                   ("--local-workers", local_workers), ("--slurm", slurm)) if v is not None]
+    if len(chosen) > 1:
+        raise SweepError(f"give one of --scheduler-file, --address, --local-workers, --slurm (got {', '.join(chosen)})")
+    if scheduler_file is not None and not Path(scheduler_file).is_file():
+        raise SweepError(f"--scheduler-file: '{scheduler_file}' does not exist (dask scheduler --scheduler-file writes it)")
+    if local_workers is not None and (isinstance(local_workers, bool) or not isinstance(local_workers, int)
+                                      or local_workers < 1):
+        raise SweepError(f"--local-workers: {local_workers!r} is not allowed; give an integer 1 or more")
+
+
+def _reach(make_client, what: str):
+    try:
+        return make_client()
+    except (OSError, TimeoutError, ValueError) as e:
+        raise SweepError(f"{what}: cannot reach the Dask scheduler: {e}") from None
+
+
 @contextlib.contextmanager
 def connect(*, scheduler_file: str | None, address: str | None, local_workers: int | None,
             slurm: SlurmOptions | None, headless: str) -> Iterator[Any]:
     from distributed import Client, LocalCluster
 
-    chosen = [name for name, v in (("--scheduler-file", scheduler_file), ("--address", address),
-                                   ("--local-workers", local_workers), ("--slurm", slurm)) if v is not None]
-    if len(chosen) > 1:
-        raise SweepError(f"give one of --scheduler-file, --address, --local-workers, --slurm (got {', '.join(chosen)})")
+    check_cluster_choice(scheduler_file=scheduler_file, address=address, local_workers=local_workers, slurm=slurm)
     if scheduler_file is not None:
-        if not Path(scheduler_file).is_file():
-            raise SweepError(f"--scheduler-file: '{scheduler_file}' does not exist (dask scheduler --scheduler-file writes it)")
-        with Client(scheduler_file=scheduler_file, timeout="30s") as client:
+        client = _reach(lambda: Client(scheduler_file=scheduler_file, timeout="30s"), f"--scheduler-file {scheduler_file}")
+        with client:
             yield client
     elif address is not None:
-        with Client(address, timeout="30s") as client:
+        client = _reach(lambda: Client(address, timeout="30s"), f"--address {address}")
+        with client:
             yield client
     elif slurm is not None:
         with slurm_cluster(slurm, headless) as cluster:
@@ -76,8 +93,6 @@ def connect(*, scheduler_file: str | None, address: str | None, local_workers: i
                 yield client
     else:
         n = local_workers if local_workers is not None else (os.cpu_count() or 1)
-        if n < 1:
-            raise SweepError(f"--local-workers: {n} is not allowed; give 1 or more")
         with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
                           dashboard_address=None) as cluster, Client(cluster) as client:
             yield client
@@ -129,6 +144,7 @@ def run(spec: str | os.PathLike, out: str | os.PathLike, *, scheduler_file: str 
     before any job starts."""
     if not isinstance(retries, int) or isinstance(retries, bool) or retries < 0:
         raise SweepError(f"retries: {retries!r} is not allowed; give an integer 0 or more")
+    check_cluster_choice(scheduler_file=scheduler_file, address=address, local_workers=local_workers, slurm=slurm)
     binary = find_headless(headless)
     sweep: Sweep = load_sweep(spec, binary)
     root = Path(out).resolve()
