@@ -116,6 +116,7 @@ def killed_sweep(cluster, tmp_path_factory):
                                         "--scheduler-file", str(cluster["scheduler_file"])])
         victim = cluster["workers"][0]
         in_flight = wait_for(lambda: attempts_on(out, victim.pid), 120, "a job on worker 0")
+        during = tactus.sweep.status(out)  # a job is in flight and the client is alive
         time.sleep(0.2)  # its tactus-headless is running (it writes the grasp file only at the end)
         victim.send_signal(signal.SIGKILL)
         victim.wait()
@@ -123,7 +124,7 @@ def killed_sweep(cluster, tmp_path_factory):
         killed_id = killed_attempt.name.split(".")[0]
         assert client.wait(timeout=300) == 0, (folder / "client.log").read_text()
         yield {"out": out, "spec": spec, "killed_id": killed_id, "killed_attempt": killed_attempt,
-               "log": (folder / "client.log").read_text()}
+               "log": (folder / "client.log").read_text(), "status_during": during}
     finally:
         procs.kill_all()
 
@@ -180,6 +181,9 @@ def test_rerun_runs_nothing(killed_sweep, cluster):
 
 
 def test_status_and_summary_of_the_finished_sweep(killed_sweep):
+    during = killed_sweep["status_during"]
+    assert during["client_running"] and during["running"] >= 1
+    assert during["done"] + during["running"] + during["failed"] + during["left"] == len(SEEDS)
     out = killed_sweep["out"]
     done = sweep_cli("status", out)
     assert done.returncode == 0
