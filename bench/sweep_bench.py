@@ -45,6 +45,11 @@ def sweep_seconds(spec_text: str, workers: int, folder: Path, headless: str) -> 
     counts["total_s"] = time.monotonic() - t0
     if counts["failed"]:
         sys.exit(f"sweep_bench: {counts['failed']} jobs failed, see {out}/results.jsonl")
+    lines = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
+    # Jobs in flight on average (2 when both workers always had one) and the CPU share each job got
+    # (1 on idle cores; less when other processes share them).
+    counts["jobs_in_flight"] = sum(l["wall_s"] for l in lines) / counts["jobs_s"]
+    counts["cpu_per_wall"] = sum(l["cpu_s"] for l in lines) / sum(l["wall_s"] for l in lines)
     return counts
 
 
@@ -72,7 +77,9 @@ def main() -> int:
         one = sweep_seconds(equal, 1, folder, headless)
         two = sweep_seconds(equal, 2, folder, headless)
         speedup = {"jobs": 8, "grasps_per_job": args.count, "one_worker_s": one["jobs_s"], "two_workers_s": two["jobs_s"],
-                   "speedup": one["jobs_s"] / two["jobs_s"], "load_after": load()}
+                   "speedup": one["jobs_s"] / two["jobs_s"],
+                   "jobs_in_flight": [one["jobs_in_flight"], two["jobs_in_flight"]],
+                   "cpu_per_wall": [one["cpu_per_wall"], two["cpu_per_wall"]], "load_after": load()}
         print(json.dumps({"speedup": speedup}))
     return 0
 
