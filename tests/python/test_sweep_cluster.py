@@ -211,7 +211,9 @@ def test_interrupted_client_loses_only_jobs_in_flight(cluster, tmp_path):
     finally:
         procs.kill_all()
     first = {l["id"] for l in result_lines(out)}
-    done = sweep_cli("run", spec, "--out", out, "--scheduler-file", cluster["scheduler_file"])
+    assert len(first) < 3  # jobs were left to run
+    address = json.loads(cluster["scheduler_file"].read_text())["address"]  # this time by --address
+    done = sweep_cli("run", spec, "--out", out, "--address", address)
     assert done.returncode == 0, done.stderr
     lines = result_lines(out)
     assert len(lines) == 3 and len({l["id"] for l in lines}) == 3
