@@ -16,7 +16,7 @@ import tactus.sweep
 from tactus.sweep import SweepError
 from tactus.sweep.headless import command_info, parse_option_line
 from tactus.sweep.jobs import key_figures
-from tactus.sweep.spec import job_id, parse_range, sweep_from_dict
+from tactus.sweep.spec import job_argv, job_id, parse_range, sweep_from_dict
 from tactus.sweep.summary import mean_and_standard_error, summarize
 
 
@@ -85,6 +85,26 @@ def test_commands_with_threads_get_one_thread_per_job():
     assert all(j.options["threads"] == "1" for j in sweep.jobs)
     assert sweep.jobs[0].out == ""  # --out DIR: the job's folder itself
     assert sweep_from_dict({"kind": "grasps", "options": {"count": 1}}, HEADLESS).jobs[0].out == "grasps.jsonl"
+
+
+def test_switches_and_repeatable_options_on_the_command_line():
+    quick = sweep_from_dict({"kind": "reproduce all", "grid": {"quick": [True, False]}}, HEADLESS)
+    assert [job_argv(j, "/o") for j in quick.jobs] == [
+        ["reproduce", "all", "--quick", "--threads", "1", "--out", "/o", "--json"],
+        ["reproduce", "all", "--threads", "1", "--out", "/o", "--json"]]
+    learn = sweep_from_dict({"kind": "learn", "options": {"skill": "s.json", "scene": ["scrape", "scrape-ramp"]},
+                             "grid": {"epsilon": [0.5]}}, HEADLESS)
+    assert job_argv(learn.jobs[0], "/o") == ["learn", "--skill", "s.json", "--scene", "scrape", "--scene", "scrape-ramp",
+                                             "--epsilon", "0.5", "--threads", "1", "--out", "/o", "--json"]
+    with pytest.raises(SweepError, match="takes one value"):
+        sweep_from_dict({"kind": "learn", "options": {"skill": ["a", "b"]}}, HEADLESS)
+    with pytest.raises(SweepError, match="is a switch"):
+        sweep_from_dict({"kind": "reproduce all", "options": {"quick": 1}}, HEADLESS)
+
+
+def test_equal_grid_values_are_one_job():
+    sweep = sweep_from_dict({"kind": "grasps", "grid": {"seed": [1, "1", 2]}}, HEADLESS)
+    assert [j.options["seed"] for j in sweep.jobs] == ["1", "2"]
 
 
 def test_key_figures_are_the_numbers_of_the_printed_object():
