@@ -274,3 +274,16 @@ def test_a_job_failing_every_attempt_is_reported_and_the_sweep_goes_on(tmp_path)
     assert sorted(p.name for p in (out / "jobs" / by_status["0"]["id"]).iterdir()) == []  # simulate writes no file
     status = json.loads(sweep_cli("status", out, "--json").stdout)
     assert (status["done"], status["failed"], status["running"], status["left"]) == (1, 1, 0, 0)
+
+
+def test_a_line_cut_by_a_killed_client_is_skipped_and_not_glued_to_the_next(tmp_path):
+    from tactus.sweep.store import Results, read_results
+
+    (tmp_path / "jobs" / "a").mkdir(parents=True)
+    (tmp_path / "results.jsonl").write_text('{"id": "a", "status": "done"}\n{"id": "b", "sta')
+    results = Results(tmp_path)
+    assert results.done == {"a"}
+    assert not results.append({"id": "a", "status": "done"})  # never a second done line of an id
+    assert results.append({"id": "c", "status": "failed"})
+    results.close()
+    assert [r["id"] for r in read_results(tmp_path)] == ["a", "c"]
