@@ -255,25 +255,51 @@ def test_slurm_job_script_has_partition_time_memory_and_one_thread(tmp_path):
     assert not (tmp_path / "o").exists()
 
 
-# ---------------------------------------------------------------- a failing job on a LocalCluster
+# ---------------------------------------------------------------- failing jobs on a LocalCluster
 
-def test_a_job_failing_every_attempt_is_reported_and_the_sweep_goes_on(tmp_path):
-    # simulate --seconds -1 is refused by tactus-headless (exit 2) on every attempt; 0 s runs at once.
+def test_a_job_refusing_its_input_fails_at_once_and_the_sweep_goes_on(tmp_path):
+    # simulate --seconds -1 is refused by tactus-headless (exit status 2): no retry can change that.
     spec = write(tmp_path / "s.toml", 'kind = "simulate"\n[options]\nscene = "grasp"\n[grid]\nseconds = [0, -1]\n')
     out = tmp_path / "out"
-    done = sweep_cli("run", spec, "--out", out, "--local-workers", 1, "--retries", 1)
+    done = sweep_cli("run", spec, "--out", out, "--local-workers", 1, "--retries", 2)
     assert done.returncode == 1, done.stderr  # some job failed
     lines = [json.loads(l) for l in (out / "results.jsonl").read_text().splitlines()]
-    by_status = {l["grid"]["seconds"]: l for l in lines}
-    assert by_status["0"]["status"] == "done"
-    assert by_status["0"]["figures"]["simulated_s"] == 0.0
-    failed = by_status["-1"]
-    assert failed["status"] == "failed" and failed["attempts"] == 2
+    by_seconds = {l["grid"]["seconds"]: l for l in lines}
+    assert by_seconds["0"]["status"] == "done"
+    assert by_seconds["0"]["figures"]["simulated_s"] == 0.0
+    failed = by_seconds["-1"]
+    assert failed["status"] == "failed" and failed["attempts"] == 1
     assert "exit status 2" in failed["error"] and "--seconds" in failed["error"]
     assert not (out / "jobs" / failed["id"]).exists()
-    assert sorted(p.name for p in (out / "jobs" / by_status["0"]["id"]).iterdir()) == []  # simulate writes no file
+    assert sorted(p.name for p in (out / "jobs" / by_seconds["0"]["id"]).iterdir()) == []  # simulate writes no file
+    assert "Traceback" not in done.stderr  # the workers' logs stay out of the progress line
     status = json.loads(sweep_cli("status", out, "--json").stdout)
     assert (status["done"], status["failed"], status["running"], status["left"]) == (1, 1, 0, 0)
+
+
+def test_a_job_failing_every_attempt_is_failed_and_a_rerun_runs_it_again(tmp_path):
+    # The real tactus-headless behind a wrapper whose first two runs of the job exit 1, as a crash would.
+    count = tmp_path / "calls"
+    wrapper = write(tmp_path / "flaky-headless", f"""#!/bin/sh
+case "$*" in *--help*) exec "{HEADLESS}" "$@";; esac
+echo x >> "{count}"
+if [ "$(wc -l < "{count}")" -le 2 ]; then echo "flaky: attempt $(wc -l < "{count}") fails" >&2; exit 1; fi
+exec "{HEADLESS}" "$@"
+""")
+    wrapper.chmod(0o755)
+    spec = write(tmp_path / "s.toml", 'kind = "simulate"\n[options]\nscene = "grasp"\nseconds = 0\n')
+    out = tmp_path / "out"
+    first = sweep_cli("run", spec, "--out", out, "--local-workers", 1, "--retries", 1, "--headless", wrapper)
+    assert first.returncode == 1, first.stderr
+    assert count.read_text().count("x") == 2  # 1 attempt + 1 retry
+    [failed] = [json.loads(l) for l in (out / "results.jsonl").read_text().splitlines()]
+    assert failed["status"] == "failed" and failed["attempts"] == 2
+    assert "exit status 1" in failed["error"] and "flaky: attempt 2 fails" in failed["error"]
+    second = sweep_cli("run", spec, "--out", out, "--local-workers", 1, "--retries", 1, "--headless", wrapper)
+    assert second.returncode == 0, second.stderr
+    lines = [json.loads(l) for l in (out / "results.jsonl").read_text().splitlines()]
+    assert [l["status"] for l in lines] == ["failed", "done"] and lines[0]["id"] == lines[1]["id"]
+    assert json.loads(sweep_cli("status", out, "--json").stdout)["done"] == 1
 
 
 def test_a_line_cut_by_a_killed_client_is_skipped_and_not_glued_to_the_next(tmp_path):

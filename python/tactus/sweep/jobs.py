@@ -21,6 +21,7 @@ from .spec import job_argv
 ATTEMPTS = ".attempts"  # DIR/jobs/.attempts/<id>.<random>/: jobs in flight (or left by a dead worker)
 RECORDS = "records"  # DIR/records/<id>.json: the result of a complete job, written by its worker
 STDERR_TAIL_CHARS = 2000
+BAD_INPUT = 2  # tactus-headless's exit status for input it refuses (headless/cli.cpp)
 
 
 class JobFailed(RuntimeError):
@@ -125,7 +126,8 @@ def _place(out_dir: Path, final: Path, root: Path, jid: str) -> dict[str, Any] |
 
 
 def run_job(job: dict[str, Any], root: str, headless: str, cwd: str) -> dict[str, Any]:
-    """Runs one job (a dict of spec.Job) and returns its record; raises JobFailed if the command fails."""
+    """Runs one job (a dict of spec.Job) and returns its record: done, or failed at once when the
+    command refuses its input (exit status 2). Raises JobFailed for other failures (Dask retries)."""
     root_path = Path(root)
     jid = job["id"]
     final = root_path / "jobs" / jid
@@ -161,7 +163,14 @@ def run_job(job: dict[str, Any], root: str, headless: str, cwd: str) -> dict[str
         shutil.rmtree(attempt, ignore_errors=True)
         how = (f"killed by signal {signal.Signals(-proc.returncode).name}" if proc.returncode < 0
                else f"exit status {proc.returncode}")
-        raise JobFailed(f"tactus-headless {job['kind']} ({how}) on {worker}: {tail}")
+        error = f"tactus-headless {job['kind']} ({how}) on {worker}: {tail}"
+        if proc.returncode == BAD_INPUT:
+            # The command refused its input (a value out of range, a skill that cannot learn in this
+            # scene): the same seed and options fail the same way again, so no retry.
+            return {"id": jid, "kind": job["kind"], "options": job["options"], "grid": job["grid"],
+                    "status": "failed", "attempts": 1, "error": f"JobFailed: {error}", "worker": worker,
+                    "wall_s": round(wall_s, 6), "cpu_s": round(usage.ru_utime + usage.ru_stime, 6)}
+        raise JobFailed(error)  # anything else (a crash, a full disk, a signal) may pass on another try
     printed: Any = None
     if job["json"]:
         try:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import datetime
+import logging
 import os
 import shlex
 import sys
@@ -93,8 +94,11 @@ def connect(*, scheduler_file: str | None, address: str | None, local_workers: i
                 yield client
     else:
         n = local_workers if local_workers is not None else (os.cpu_count() or 1)
+        # The workers' own log lines (a failed job's traceback) would break up the progress line; a
+        # failed job's error is in results.jsonl.
         with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                          dashboard_address=None) as cluster, Client(cluster) as client:
+                          dashboard_address=None, silence_logs=logging.CRITICAL) as cluster, \
+                Client(cluster) as client:
             yield client
 
 
@@ -195,8 +199,12 @@ def _run_locked(sweep: Sweep, folder: OutputFolder, binary: str, retries: int, p
                 if fut.status == "finished":
                     record = dict(fut.result(), finished=_now())
                     results.append(record)
-                    counts["done"] += 1
-                    bar.done += 1
+                    ok = record["status"] == "done"
+                    counts["done" if ok else "failed"] += 1
+                    if ok:
+                        bar.done += 1
+                    else:
+                        bar.failed += 1
                 else:
                     try:
                         error = fut.exception()
