@@ -46,14 +46,6 @@ void require_uniform(const SensorLayout& layout, const std::string& where) {
   }
 }
 
-py::dict pose_dict(const Eigen::Isometry3d& T) {
-  py::dict d;
-  const Eigen::Quaterniond q(T.rotation());
-  d["position_m"] = Eigen::Vector3d(T.translation());
-  d["quat_wxyz"] = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
-  return d;
-}
-
 py::dict recording_dict(const io::Recording& rec) {
   const auto& h = rec.header;
   const SensorLayout& layout = *h.layout;
@@ -72,6 +64,18 @@ py::dict recording_dict(const io::Recording& rec) {
   out["header"] = header;
   out["layout"] = PyLayout{h.layout};
   out["truncated"] = rec.truncated;
+  out["version"] = rec.version;
+  out["complete"] = io::is_complete(rec);
+  out["completeness"] = io::completeness(rec);
+  if (rec.end) {
+    py::dict end;
+    end["frames"] = rec.end->frames;
+    end["duration_s"] = rec.end->duration_s;
+    end["reason"] = rec.end->reason;
+    out["end"] = end;
+  } else {
+    out["end"] = py::none();
+  }
   Eigen::VectorXd t(static_cast<Eigen::Index>(n)), opening(static_cast<Eigen::Index>(n));
   Eigen::MatrixXd hand_p(static_cast<Eigen::Index>(n), 3), hand_q(static_cast<Eigen::Index>(n), 4);
   Eigen::MatrixXd target_p(static_cast<Eigen::Index>(n), 3), target_q(static_cast<Eigen::Index>(n), 4);

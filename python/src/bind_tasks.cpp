@@ -13,6 +13,7 @@
 
 #include "algorithms/common/error.hpp"
 #include "bindings.hpp"
+#include "engine/io/atomic_file.hpp"
 #include "engine/io/localization_model_json.hpp"
 #include "engine/io/recording.hpp"
 #include "engine/io/skill_json.hpp"
@@ -41,6 +42,15 @@ void bind_tasks(py::module_& m) {
       .def_property_readonly("feedback_size", &tasks::Skill::feedback_size)
       .def_readonly("demonstrations", &tasks::Skill::demonstrations)
       .def_property_readonly("alignment", [](const tasks::Skill& s) { return tasks::alignment_name(s.alignment); })
+      .def_readonly("motion", &tasks::Skill::motion, "the motion DMP (hand x, y, z)")
+      .def_readonly("sensory", &tasks::Skill::sensory, "the sensory DMP (the desired tactile components)")
+      .def_property_readonly("phase_of_kernel",
+                             [](const tasks::Skill& s) {
+                               std::vector<int> v;
+                               for (Eigen::Index i = 0; i < s.phases.kernels(); ++i) v.push_back(s.phases.phase_of(i));
+                               return v;
+                             },
+                             "the action phase of each kernel (-1: no feedback)")
       .def_property("feedback_theta", [](const tasks::Skill& s) { return Eigen::VectorXd(s.feedback_theta); },
                     [](tasks::Skill& s, const Eigen::VectorXd& theta) {
                       if (theta.size() != 0 && theta.size() != s.feedback_size()) {
@@ -57,7 +67,8 @@ void bind_tasks(py::module_& m) {
   sk.def(
       "_build",
       [](const std::string& demos_dir, const std::string& out, int components, int phases, int kernels,
-         const std::string& align, std::optional<std::string> localization_model, bool figures, long long seed) {
+         const std::string& align, std::optional<std::string> localization_model, bool allow_incomplete, bool figures,
+         long long seed) {
         const std::string where = "tactus.skill.build";
         tasks::SkillBuildOptions o;
         o.components = static_cast<int>(checked_integer(where, "components", components, 1, 8));
@@ -85,12 +96,9 @@ void bind_tasks(py::module_& m) {
         Json j;
         {
           py::gil_scoped_release release;
-          std::vector<io::Recording> demos;
-          std::vector<std::string> names;
-          for (const auto& f : io::recording_files(demos_dir)) {
-            demos.push_back(io::read_recording(f));
-            names.push_back(f.string());
-          }
+          const auto picked = report::read_demonstrations(demos_dir, allow_incomplete, where);
+          const std::vector<io::Recording>& demos = picked.recordings;
+          const std::vector<std::string>& names = picked.names;
           tasks::SkillBuildReport build;
           const tasks::Skill skill = tasks::build_skill(demos, names, o, &build);
           const std::filesystem::path out_path = out;
@@ -107,7 +115,8 @@ void bind_tasks(py::module_& m) {
         return to_python(j);
       },
       py::arg("demos_dir"), py::arg("out"), py::arg("components") = 2, py::arg("phases") = 3, py::arg("kernels") = 50,
-      py::arg("align") = "true-pose", py::arg("localization_model") = py::none(), py::arg("figures") = true,
+      py::arg("align") = "true-pose", py::arg("localization_model") = py::none(), py::arg("allow_incomplete") = false,
+      py::arg("figures") = true,
       py::arg("seed") = 0);
 
   m.def(
@@ -136,6 +145,7 @@ void bind_tasks(py::module_& m) {
         for (const auto& name : scenes) specs.push_back(scene::load_scene(name));
         std::vector<report::LearningCurve> curves;
         Json results = Json::array();
+        Json timing = Json::array();
         // The callback runs with the GIL held, from whichever learning thread finished a set; its first
         // exception is kept, stops further calls and is raised once the learning ends.
         std::mutex callback_mutex;
@@ -156,6 +166,7 @@ void bind_tasks(py::module_& m) {
                                              }
                                            });
             Json j = report::learn_json(scene.name, skill, r);
+            timing.push_back(report::learning_timing_json(scene.name, r));
             if (out) report::write_learning_files(*out, scene.name, skill, r, o.runs, j);
             results.push_back(j);
             curves.push_back({scene.name, std::move(r)});
@@ -169,11 +180,13 @@ void bind_tasks(py::module_& m) {
         j["runs"] = o.runs;
         j["threads"] = o.threads;
         j["tasks"] = results;
+        j["timing"] = timing;
         if (out) {
           const auto fig = (std::filesystem::path(*out) / "fig4_4.png").string();
           py::gil_scoped_release release;
           report::write_reward_figure(fig, curves);
           j["figure"] = fig;
+          io::write_file_atomic(std::filesystem::path(*out) / "timing.json", Json{{"tasks", timing}}.dump(1) + "\n");
         }
         return to_python(j);
       },

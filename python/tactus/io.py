@@ -28,7 +28,11 @@ class Recording:
     header: dict                 # task, scene, source, object, seed, physics_rate_hz, sensor_rate_hz, info
     layout: "_core.Layout"
     truncated: bool              # the file ended inside a line (killed while writing); that line is ignored
-    completeness: str            # "complete", "incomplete: ...", or "no closing line: completeness unknown"
+    version: int                 # format version (2 and later end with a closing line)
+    complete: bool               # the closing line says the recording ran to its end
+    completeness: str            # as the CLI says it: "complete", "incomplete: killed after N frames, S s",
+                                 # "incomplete: error: WHAT after ...", "no closing line: completeness unknown"
+    end: "dict | None"           # the closing line: frames, duration_s, reason; None when absent
     frames: "object"             # pandas.DataFrame of the per-frame scalars (see columns below)
     t: np.ndarray                # (n,) s
     pressure_kpa: np.ndarray     # (n, pads, rows, cols) kPa
@@ -85,7 +89,7 @@ def read_recording(path):
     accel_{0,1}_{x,y,z}_g and p{pad}_r{row}_c{col} (kPa); the arrays are numpy."""
     d = _core.io._read_recording(str(path))
     return Recording(path=str(path), header=d["header"], layout=d["layout"], truncated=d["truncated"],
-                     completeness=d.get("completeness", "no closing line: completeness unknown"),
+                     version=d["version"], complete=d["complete"], completeness=d["completeness"], end=d["end"],
                      frames=_frames_table(d), t=d["t"], pressure_kpa=d["pressure_kpa"], adc=d["adc"],
                      opening_m=d["opening_m"], accel_g=d["accel_g"], normal_force_n=d["normal_force_n"],
                      hand_position_m=d["hand_position_m"], hand_quat_wxyz=d["hand_quat_wxyz"],
