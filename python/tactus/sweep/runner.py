@@ -208,6 +208,8 @@ def _run_locked(sweep: Sweep, folder: OutputFolder, binary: str, retries: int, p
                 else:
                     try:
                         error = fut.exception()
+                    except (KeyboardInterrupt, SystemExit):
+                        raise
                     except BaseException as e:  # cancelled (the scheduler lost it): no exception to fetch
                         error = e
                     results.append(_failed_record(job, error, retries + 1))
