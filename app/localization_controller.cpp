@@ -1,5 +1,7 @@
 #include "app/localization_controller.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "algorithms/common/angles.hpp"
@@ -18,8 +20,33 @@ localization::PoseEstimate localize_frame(const io::LocalizationModelFile& model
   setup.features = model.features;
   setup.frames = model.frames;
   io::GraspRecord g;
-  g.frames.push_back({0.0, pressure});
+  g.frames.push_back({0.0, pressure, std::nullopt, std::nullopt});
   return loc::infer_pose(model.model, {{tasks::grasp_observations(g, setup), Se2::identity()}}, seed);
+}
+
+std::vector<ModeEllipse> mode_ellipses(const loc::PoseEstimate& e, int max_modes, double sigmas, int outline_points) {
+  std::vector<ModeEllipse> out;
+  if (!e.valid) return out;
+  for (std::size_t m = 0; m < e.modes.size() && static_cast<int>(m) < max_modes; ++m) {
+    const loc::PoseMode& mode = e.modes[m];
+    ModeEllipse el;
+    el.center_m = mode.pose.translation();
+    el.angle_rad = mode.pose.theta;
+    el.angle_spread_rad = sigmas * std::sqrt(std::max(0.0, mode.covariance(2, 2)));
+    el.weight = mode.weight;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(mode.covariance.topLeftCorner<2, 2>());
+    const Eigen::Vector2d values = eig.eigenvalues().cwiseMax(0.0);  // ascending
+    const Eigen::Vector2d major = eig.eigenvectors().col(1), minor = eig.eigenvectors().col(0);
+    el.semi_major_m = sigmas * std::sqrt(values(1));
+    el.semi_minor_m = sigmas * std::sqrt(values(0));
+    el.major_direction_rad = std::atan2(major.y(), major.x());
+    for (int k = 0; k < outline_points; ++k) {
+      const double t = 2.0 * kPi * k / outline_points;
+      el.outline_m.push_back(el.center_m + el.semi_major_m * std::cos(t) * major + el.semi_minor_m * std::sin(t) * minor);
+    }
+    out.push_back(std::move(el));
+  }
+  return out;
 }
 
 namespace {
@@ -32,6 +59,7 @@ LocalizationShown localized(const io::LocalizationModelFile* model, loc::Method 
   s.method = method;
   if (model == nullptr) return s;
   s.estimate = localize_frame(*model, frame.pressure, seed);
+  s.ellipses = mode_ellipses(*s.estimate);
   const Se2 t = tasks::pose_from_in_hand(truth);
   const auto err = loc::pose_error(s.estimate->valid ? s.estimate->pose : Se2::identity(), t, deg_to_rad(symmetry_deg));
   s.position_error_cm = 100.0 * err.position_m;

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/background_job.hpp"
 #include "app/sim_session.hpp"
@@ -28,10 +29,26 @@ struct LocalizationSettings {
   std::uint64_t seed = 0;       // collection, the methods' draws, random grasp poses
 };
 
+// A mode's uncertainty as the heat maps draw it: the position ellipse at `sigmas` standard
+// deviations (axes from the mode's x, y covariance) and the angle spread (the handle direction
+// turned by -+ `sigmas` angle standard deviations). Hand-plane metres and radians.
+struct ModeEllipse {
+  Eigen::Vector2d center_m = Eigen::Vector2d::Zero();
+  double semi_major_m = 0.0, semi_minor_m = 0.0;
+  double major_direction_rad = 0.0;       // of the major axis, from hand x
+  double angle_rad = 0.0, angle_spread_rad = 0.0;
+  double weight = 0.0;                    // the mode's share of the evidence
+  std::vector<Eigen::Vector2d> outline_m; // closed polygon on the ellipse
+};
+// The first `max_modes` modes of an estimate (none for an invalid one).
+std::vector<ModeEllipse> mode_ellipses(const localization::PoseEstimate& estimate, int max_modes = 2,
+                                       double sigmas = 1.0, int outline_points = 32);
+
 struct LocalizationShown {
   sensors::TactileFrame frame;            // the settled frame that was localized
   scene::InHandPose truth;                // simulator's ground truth after settling
   std::optional<localization::PoseEstimate> estimate;  // with the method's modes, best first
+  std::vector<ModeEllipse> ellipses;      // 1-sigma ellipses of the first two modes
   localization::Method method = localization::Method::kVoting;
   double position_error_cm = 0.0, angle_error_deg = 0.0;  // of the best mode (modulo symmetry)
 };

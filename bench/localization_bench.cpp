@@ -105,7 +105,49 @@ void BM_VotingInferOneHammerGrasp(benchmark::State& state) {
   state.counters["model_entries"] = static_cast<double>(std::get<VotingModel>(h.model).size());
 }
 
+// New evidence (docs/localization.md): 40 hammer grasps with 5 frames at rest and a re-grasp 7 cm
+// further along the handle (5 more frames), as `reproduce localization --frames 5 --regrasp-cm 7`
+// collects them; a model from 39 grasps and their re-grasps. Per iteration the whole per-grasp
+// cost of the fused protocol: the features of all 10 frames, then voting with every frame's
+// votes mapped into the first hand plane, the modes and their uncertainty (weight, covariance).
+struct FusedHammerCase {
+  LocalizationModel model;
+  io::GraspRecord held_out;
+  tasks::LocalizationSetup setup;
+};
+const FusedHammerCase& fused_hammer() {
+  static const FusedHammerCase c = [] {
+    tasks::GraspCollectionOptions o;
+    o.frames = 5;
+    o.regrasp_cm = 7.0;
+    const io::GraspDataset d = tasks::collect_grasps(scene::load_scene("grasp"), scene::load_object("hammer"), o,
+                                                     tasks::reproduction_object_seed(1, 0));
+    tasks::LocalizationSetup setup;
+    setup.frames = io::FrameChoice::kFuse;
+    setup.explore = true;
+    std::vector<int> train;
+    for (int i = 1; i < static_cast<int>(d.grasps.size()); ++i) train.push_back(i);
+    return FusedHammerCase{fit_model(Method::kVoting, tasks::training_grasps(d, train, setup), setup.params, 1),
+                           d.grasps[0], setup};
+  }();
+  return c;
+}
+
+void BM_VotingFusedFramesAndRegraspHammer(benchmark::State& state) {
+  const FusedHammerCase& h = fused_hammer();
+  std::size_t parts = 0;
+  for (auto _ : state) {
+    const auto observed = tasks::grasp_observed_parts(h.held_out, h.setup);
+    PoseEstimate e = infer_pose(h.model, observed, 7);
+    parts = observed.size();
+    benchmark::DoNotOptimize(e);
+  }
+  state.counters["frames_fused"] = static_cast<double>(parts);
+  state.counters["model_entries"] = static_cast<double>(std::get<VotingModel>(h.model).size());
+}
+
 BENCHMARK(BM_VotingInferOneGrasp)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VotingFusedFramesAndRegraspHammer)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingInferOneHammerGrasp)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingFeaturesAndInfer)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingFit39)->Unit(benchmark::kMillisecond);

@@ -21,6 +21,7 @@ Command grasps_command() {
        {"--angle-min", "DEG", "smallest handle angle, -360 .. 360 (default: the object's)"},
        {"--angle-max", "DEG", "largest handle angle, -360 .. 360 (default: the object's)"},
        {"--frames", "K", "frames recorded per grasp after settling, 1 .. 100 (default 1)"},
+       {"--regrasp-cm", "D", "exploration: re-grasp D cm further along the handle after the frames and record as many again, -10 .. 10 (default: none)"},
        {"--scene", "NAME|PATH", "scene giving gripper, table and [tactile] settings (default: grasp)"},
        {"--seed", "N", "seed of every random choice (default 0)"},
        {"--json", "", "print one JSON object"}}};
@@ -34,6 +35,7 @@ Command grasps_command() {
             if (args.has("--angle-min")) o.angle_min_deg = args.number("--angle-min", -360.0, 360.0);
             if (args.has("--angle-max")) o.angle_max_deg = args.number("--angle-max", -360.0, 360.0);
             o.frames = static_cast<int>(args.integer_or("--frames", 1, 1, 100));
+            if (args.has("--regrasp-cm")) o.regrasp_cm = args.number("--regrasp-cm", -10.0, 10.0);
             const auto base = scene::load_scene(args.text_or("--scene", "grasp"));
             const auto dataset = tasks::collect_grasps(base, object, o, args.seed(), [](int done, int total) {
               if (done % 10 == 0 || done == total) progress("grasps: " + std::to_string(done) + "/" + std::to_string(total));
@@ -46,7 +48,7 @@ Command grasps_command() {
             j["grip_force_n"] = o.grip_force_n;
             double observations = 0;
             for (const auto& g : dataset.grasps) {
-              observations += static_cast<double>((g.frames.back().pressure.pressure_kpa.array() > 0).count());
+              observations += static_cast<double>((io::grasp_image(g, io::FrameChoice::kLast).pressure_kpa.array() > 0).count());
             }
             j["mean_active_cells"] = observations / static_cast<double>(dataset.grasps.size());
             print_result(j, args.has("--json"));

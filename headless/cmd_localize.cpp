@@ -28,7 +28,8 @@ const std::vector<std::string> kMethods = {"voting", "icp", "phor"};
 std::vector<OptionSpec> method_options() {
   return {
       {"--threshold-kpa", "T", "a cell is an observation above T kPa, 0 .. 1000 (default 2)"},
-      {"--frames", "last|mean", "image of a grasp: its last frame or the mean of its frames (default last)"},
+      {"--frames", "last|mean|fuse", "image of a grasp: its last frame, the mean of its frames, or fuse: every frame votes (models from the mean) (default last)"},
+      {"--explore", "", "also use the grasps' exploratory frames (a re-grasp further along the handle: `grasps --regrasp-cm`), tracked by the commanded hand motion"},
       {"--neighbors", "K", "voting: nearest appearances per patch, 1 .. 1000 (default 5)"},
       {"--bandwidth-cm", "H", "voting, phor: kernel bandwidth of positions, 0.01 .. 100 (default voting 2, phor 1)"},
       {"--bandwidth-deg", "A", "voting, phor: kernel bandwidth of angles, 0.1 .. 180 (default voting 20, phor 15)"},
@@ -89,7 +90,8 @@ tasks::LocalizationSetup setup_from(const Args& args, loc::Method method) {
   s.method = method;
   s.seed = args.seed();
   s.features.threshold_kpa = args.number_or("--threshold-kpa", 2.0, 0.0, 1000.0);
-  s.frames = io::frame_choice_from_name(args.choice_or("--frames", {"last", "mean"}, "last"));
+  s.frames = io::frame_choice_from_name(args.choice_or("--frames", {"last", "mean", "fuse"}, "last"));
+  s.explore = args.has("--explore");
   auto& v = s.params.voting;
   v.bandwidth = {0.02, deg_to_rad(20.0)};
   v.neighbors = static_cast<int>(args.integer_or("--neighbors", 5, 1, 1000));
@@ -142,6 +144,7 @@ Json params_json(const tasks::LocalizationSetup& s) {
 Json setup_json(const tasks::LocalizationSetup& s) {
   return {{"threshold_kpa", s.features.threshold_kpa},
           {"frames", io::frame_choice_name(s.frames)},
+          {"explore", s.explore},
           {"seed", s.seed},
           {"params", params_json(s)}};
 }
@@ -151,6 +154,18 @@ Json pose_cm_deg(const Se2& p) {
   return {{"x_cm", h.x_cm}, {"y_cm", h.y_cm}, {"angle_deg", h.angle_deg}};
 }
 
+// A mode's covariance in the files' units: rows and columns x_cm, y_cm, angle_deg.
+Json covariance_cm_deg(const Eigen::Matrix3d& cov_si) {
+  const Eigen::Vector3d scale(kCmPerM, kCmPerM, rad_to_deg(1.0));
+  Json rows = Json::array();
+  for (int r = 0; r < 3; ++r) {
+    Json row = Json::array();
+    for (int c = 0; c < 3; ++c) row.push_back(cov_si(r, c) * scale(r) * scale(c));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 Json estimate_json(const loc::PoseEstimate& e, int max_modes) {
   Json out;
   out["observations"] = e.observation_count;
@@ -158,6 +173,8 @@ Json estimate_json(const loc::PoseEstimate& e, int max_modes) {
   Json modes = Json::array();
   for (std::size_t m = 0; m < e.modes.size() && static_cast<int>(m) < max_modes; ++m) {
     Json j = pose_cm_deg(e.modes[m].pose);
+    j["weight"] = e.modes[m].weight;
+    j["cov"] = covariance_cm_deg(e.modes[m].covariance);
     j[e.score_name] = e.modes[m].score;
     j["support"] = e.modes[m].support;
     modes.push_back(std::move(j));
@@ -165,6 +182,19 @@ Json estimate_json(const loc::PoseEstimate& e, int max_modes) {
   out["mode_count"] = e.modes.size();
   out["modes"] = std::move(modes);
   return out;
+}
+
+// Fractions of the trials whose error lies inside the best mode's 1- and 2-sigma regions.
+Json calibration_json(const tasks::UncertaintyCalibration& c) {
+  auto frac = [&](int k) { return c.trials > 0 ? static_cast<double>(k) / c.trials : 0.0; };
+  return {{"trials", c.trials},
+          {"x_within_1sd", frac(c.x_1sd)}, {"x_within_2sd", frac(c.x_2sd)},
+          {"y_within_1sd", frac(c.y_1sd)}, {"y_within_2sd", frac(c.y_2sd)},
+          {"angle_within_1sd", frac(c.angle_1sd)}, {"angle_within_2sd", frac(c.angle_2sd)},
+          {"position_within_1sd", frac(c.position_1sd)}, {"position_within_2sd", frac(c.position_2sd)},
+          {"gaussian", {{"per_axis_1sd", 0.6827}, {"per_axis_2sd", 0.9545}, {"position_2d_1sd", 0.3935}, {"position_2d_2sd", 0.8647}}},
+          {"mean_sd_x_cm", c.mean_sd_x_cm}, {"mean_sd_y_cm", c.mean_sd_y_cm}, {"mean_sd_angle_deg", c.mean_sd_angle_deg},
+          {"mean_weight", c.mean_weight}};
 }
 
 int modes_arg(const Args& args) { return static_cast<int>(args.integer_or("--modes", 3, 0, 1000)); }
@@ -218,6 +248,7 @@ Command evaluate_command() {
             out["mean_position_error_cm"] = ev.mean_position_error_cm;
             out["mean_angle_error_deg"] = ev.mean_angle_error_deg;
             out["failed"] = ev.failed;
+            out["calibration"] = calibration_json(ev.calibration);
             out["setup"] = setup_json(setup);
             Json trials = Json::array();
             for (const auto& t : ev.trials) {
@@ -301,6 +332,7 @@ Command infer_command() {
       "true poses, errors are printed too (angle modulo the model's object symmetry).",
       {{"--model", "MODEL", "model file from `localize fit`"},
        {"--data", "FILE", "grasp dataset (true poses optional)"},
+       {"--explore", "", "also use the grasps' exploratory frames (re-grasp), mapped by their commanded hand motion"},
        kModesOption,
        {"--seed", "N", "seed of PHOR's sampling (default 0)"},
        kJsonOption}};
@@ -317,6 +349,7 @@ Command infer_command() {
             tasks::LocalizationSetup setup;
             setup.features = file.features;
             setup.frames = file.frames;
+            setup.explore = args.has("--explore");
             const Rng seeds(args.seed());
             const double symmetry = deg_to_rad(file.symmetry_deg);
             Json estimates = Json::array();
@@ -324,8 +357,7 @@ Command infer_command() {
             int with_truth = 0, failed = 0;
             for (std::size_t k = 0; k < data.grasps.size(); ++k) {
               const auto& g = data.grasps[k];
-              const auto est = loc::infer_pose(file.model, {{tasks::grasp_observations(g, setup), Se2::identity()}},
-                                               seeds.split(k).next_u64());
+              const auto est = loc::infer_pose(file.model, tasks::grasp_observed_parts(g, setup), seeds.split(k).next_u64());
               if (!est.valid) ++failed;
               Json j;
               j["index"] = g.index;
@@ -404,7 +436,7 @@ Command synth_command() {
               io::GraspRecord g;
               g.index = i;
               g.true_pose = tasks::in_hand_from_pose(pose);
-              g.frames.push_back({0.0, loc::synthetic_image(tool, pose, d.layout, noise, rng)});
+              g.frames.push_back({0.0, loc::synthetic_image(tool, pose, d.layout, noise, rng), std::nullopt, std::nullopt});
               d.grasps.push_back(std::move(g));
             }
             io::write_grasp_dataset(out_path, d);

@@ -1,5 +1,6 @@
 // tactus-headless reproduce localization: the thesis's in-hand localization experiment (section
 // 4.2, Tables 4.1 and 4.2, Fig. 2.3) in simulation (engine/tasks/localization_reproduction.hpp).
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <sstream>
@@ -46,6 +47,9 @@ Command reproduce_localization_command() {
        {"--group-size", "N", "grasps per held-out group of l10o, 1 .. grasps - 1 (default 10)"},
        {"--force", "N", "grip force of every grasp, 0.5 .. 200 N (default 15)"},
        {"--angle-prior", "training|any", "reachable angles from the training grasps, or any angle as in the thesis (default training)"},
+       {"--frames", "K", "new evidence: frames recorded per grasp at rest, 1 .. 100 (default 1: the thesis)"},
+       {"--regrasp-cm", "D", "new evidence: re-grasp D cm further along the handle, -10 .. 10 (default: none)"},
+       {"--regrasp-objects", "LIST", "comma-separated objects that get the re-grasp (default hammer)"},
        {"--threads", "N", "worker threads, 1 .. 64 (default: the hardware's; results do not depend on it)"},
        {"--json", "", "print one JSON object"}}};
   return {spec, [](const Args& args) {
@@ -85,6 +89,18 @@ Command reproduce_localization_command() {
             o.setup.params.voting.prior.from_training = prior;
             o.setup.params.icp.prior.from_training = prior;
             o.setup.params.phor.prior.from_training = prior;
+            o.frames_per_grasp = static_cast<int>(args.integer_or("--frames", 1, 1, 100));
+            if (args.has("--regrasp-cm")) o.regrasp_cm = args.number("--regrasp-cm", -10.0, 10.0);
+            if (args.has("--regrasp-objects")) {
+              if (!o.regrasp_cm) throw InputError(args.prefix() + ": --regrasp-objects needs --regrasp-cm");
+              o.regrasp_objects = split_list(args.text("--regrasp-objects"));
+              for (const auto& name : o.regrasp_objects) {
+                if (std::find(o.objects.begin(), o.objects.end(), name) == o.objects.end()) {
+                  throw InputError(args.prefix() + ": --regrasp-objects: '" + name + "' is not one of the --objects");
+                }
+              }
+            }
+            o.evidence_setup.params = o.setup.params;
             o.threads = static_cast<int>(args.integer_or("--threads", 0, 1, 64));
             o.progress = [](const std::string& line) { progress(line); };
             const auto start = std::chrono::steady_clock::now();
@@ -110,9 +126,27 @@ Command reproduce_localization_command() {
             for (const auto& f : files) written.push_back(f.string());
             out["files"] = std::move(written);
             out["wall_time_s"] = seconds;
+            if (tasks::has_new_evidence(o)) {
+              Json ev = Json::array();
+              for (const auto& obj : r.objects) {
+                for (std::size_t m = 0; m < o.methods.size(); ++m) {
+                  ev.push_back({{"object", obj.object},
+                                {"method", loc::method_name(o.methods[m])},
+                                {"loo_position_cm", obj.loo_evidence[m].mean_position_error_cm},
+                                {"loo_angle_deg", obj.loo_evidence[m].mean_angle_error_deg},
+                                {"l10o_position_cm", obj.l10o_evidence[m].mean_position_error_cm},
+                                {"l10o_angle_deg", obj.l10o_evidence[m].mean_angle_error_deg}});
+                }
+              }
+              out["rows_evidence"] = std::move(ev);
+            }
             if (!args.has("--json")) {
               std::cout << tasks::localization_table_markdown(r, tasks::CrossValidation::kLeaveOneOut) << "\n"
                         << tasks::localization_table_markdown(r, tasks::CrossValidation::kLeaveGroupOut) << "\n";
+              if (tasks::has_new_evidence(o)) {
+                std::cout << tasks::localization_table_markdown(r, tasks::CrossValidation::kLeaveOneOut, true) << "\n"
+                          << tasks::localization_table_markdown(r, tasks::CrossValidation::kLeaveGroupOut, true) << "\n";
+              }
             }
             print_result(out, args.has("--json"));
             return 0;

@@ -1,5 +1,6 @@
 #include "algorithms/localization/icp.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -103,6 +104,61 @@ IcpAlignment icp_align(const IcpModel& model, const std::vector<Observation>& ob
   return out;
 }
 
+Eigen::Matrix3d icp_pose_covariance(const IcpModel& model, const std::vector<Observation>& observations,
+                                    const Se2& hand_to_object) {
+  const IcpParams& p = model.params;
+  const Eigen::Index n = static_cast<Eigen::Index>(observations.size());
+  if (n == 0 || model.size() == 0) return Eigen::Matrix3d::Zero();
+  const Se2 pose = hand_to_object.inverse();  // object frame -> hand plane
+  const Eigen::Matrix2d r = pose.rotation();
+  Eigen::Matrix2d dr;  // dR/dtheta
+  dr << -r(1, 0), -r(0, 0), r(0, 0), -r(1, 0);
+  Eigen::VectorXd query(2 + kPatchCells);
+  std::vector<Eigen::Vector2d> matched(static_cast<std::size_t>(n));
+  std::vector<Eigen::Matrix2d> shape(static_cast<std::size_t>(n));
+  double residual2 = 0.0;
+  const double r2 = p.neighborhood_m * p.neighborhood_m;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Observation& o = observations[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d a = hand_to_object.apply(o.position_m);
+    query.head<2>() = kCmPerM * a;
+    query.tail<kPatchCells>() = p.appearance_weight_cm_per_kpa * o.appearance_kpa;
+    const Eigen::Vector2d b = model.points_m.col(model.joint.nearest(query).index);
+    matched[static_cast<std::size_t>(i)] = b;
+    residual2 += (a - b).squaredNorm();
+    // Local shape of the model cloud about the match.
+    Eigen::Vector2d s1 = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d s2 = Eigen::Matrix2d::Zero();
+    int count = 0;
+    for (Eigen::Index j = 0; j < model.points_m.cols(); ++j) {
+      const Eigen::Vector2d d = model.points_m.col(j) - b;
+      if (d.squaredNorm() > r2) continue;
+      s1 += d;
+      s2 += d * d.transpose();
+      ++count;
+    }
+    Eigen::Matrix2d c = Eigen::Matrix2d::Zero();
+    if (count > 1) c = s2 / count - (s1 / count) * (s1 / count).transpose();
+    shape[static_cast<std::size_t>(i)] = r * c * r.transpose();
+  }
+  // Residual variance per axis, with a floor of a tenth of the neighbourhood so a perfect fit
+  // is not taken as certainty.
+  const double sigma2 = std::max(residual2 / (2.0 * static_cast<double>(n)), 0.01 * r2);
+  Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Eigen::Matrix<double, 2, 3> jac;
+    jac.leftCols<2>().setIdentity();
+    jac.col(2) = dr * matched[static_cast<std::size_t>(i)];
+    const Eigen::Matrix2d omega = (shape[static_cast<std::size_t>(i)] + sigma2 * Eigen::Matrix2d::Identity()).inverse();
+    info += jac.transpose() * omega * jac;
+  }
+  info /= static_cast<double>(n);
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(info);
+  if (!lu.isInvertible()) return Eigen::Matrix3d::Zero();
+  const Eigen::Matrix3d cov = lu.inverse();
+  return 0.5 * (cov + cov.transpose());
+}
+
 std::vector<Se2> icp_starts(const IcpModel& model, const std::vector<Observation>& observations) {
   const IcpParams& p = model.params;
   if (p.init == IcpInit::kIdentity || observations.empty()) return {Se2::identity()};
@@ -138,7 +194,8 @@ PoseEstimate infer_icp(const IcpModel& model, const std::vector<ObservedGrasp>& 
   est.observation_count = static_cast<int>(cloud.size());
   if (cloud.empty() || model.size() == 0) return est;
   std::vector<PoseMode> ends;
-  for (const Se2& s : icp_starts(model, cloud)) {
+  const auto starts = icp_starts(model, cloud);
+  for (const Se2& s : starts) {
     const IcpAlignment al = icp_align(model, cloud, s);
     ends.push_back({al.hand_to_object.inverse(), al.mean_distance_cm, 1});
   }
@@ -157,6 +214,10 @@ PoseEstimate infer_icp(const IcpModel& model, const std::vector<ObservedGrasp>& 
       }
     }
     if (!merged) est.modes.push_back(e);
+  }
+  for (auto& m : est.modes) {
+    m.weight = static_cast<double>(m.support) / static_cast<double>(starts.size());
+    m.covariance = icp_pose_covariance(model, cloud, m.pose.inverse());
   }
   model.reachable.rank(est.modes);
   est.valid = true;

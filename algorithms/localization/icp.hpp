@@ -42,6 +42,9 @@ struct IcpParams {
   // Distinct alignments closer than this are one mode.
   double merge_position_m = 0.01;
   double merge_angle_rad = 0.17453292519943295;
+  // Uncertainty (mode_uncertainty.hpp): model points within this distance of a match give the
+  // local shape along which it may slide; one cell pitch.
+  double neighborhood_m = 0.02;
   AnglePriorParams prior;
 };
 
@@ -69,6 +72,11 @@ IcpModel make_icp_model(const IcpParams& params, Eigen::Matrix2Xd points_m,
 // One ICP run of the observations (already in the common frame) from `start`.
 IcpAlignment icp_align(const IcpModel& model, const std::vector<Observation>& observations,
                        const Se2& start);
+
+// The covariance (x m, y m, theta rad) of the object pose hand_to_object^-1 of an alignment, as
+// described in mode_uncertainty.hpp.
+Eigen::Matrix3d icp_pose_covariance(const IcpModel& model, const std::vector<Observation>& observations,
+                                    const Se2& hand_to_object);
 
 // The starts of params.init for these observations.
 std::vector<Se2> icp_starts(const IcpModel& model, const std::vector<Observation>& observations);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "algorithms/localization/kmeans.hpp"
+#include "algorithms/localization/mode_uncertainty.hpp"
 
 namespace tactus::localization {
 
@@ -206,7 +207,11 @@ PoseEstimate infer_phor(const PhorModel& m, const std::vector<ObservedGrasp>& gr
   est.vote_count = static_cast<int>(top.size());
   if (top.empty() || top.total_weight() <= 0.0) return est;
   est.modes = find_modes(top, m.params.mean_shift);
-  for (auto& mode : est.modes) mode.pose = mode.pose * m.correction;
+  attach_particle_uncertainty(top, est.modes);
+  for (auto& mode : est.modes) {
+    mode.covariance = right_composed_covariance(mode.covariance, mode.pose, m.correction);
+    mode.pose = mode.pose * m.correction;
+  }
   m.reachable.rank(est.modes);
   if (est.modes.empty()) return est;
   est.valid = true;

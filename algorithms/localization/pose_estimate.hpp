@@ -2,6 +2,7 @@
 // What every localization method returns: the best pose of the object's reference frame in the
 // hand plane and the ranked alternatives (modes), so a user can see, for example, the second mode
 // that a long symmetric handle produces half a turn away from the first.
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,13 @@ struct PoseMode {
   // (lower is better).
   double score = 0.0;
   int support = 0;  // how many mean-shift or ICP starts ended here
+  // Share of the evidence behind this mode, in [0, 1] (the modes' weights sum to at most 1).
+  // Voting and PHOR: the weight of the votes / particles nearest to this mode (within the
+  // density's cutoff) over all of them. ICP: the share of the starts that converged here.
+  double weight = 0.0;
+  // Spread of the pose, on (x m, y m, theta rad); see mode_uncertainty.hpp for how each method
+  // forms it. Zero when there was nothing to form it from.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
 };
 
 struct PoseEstimate {

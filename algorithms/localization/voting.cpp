@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "algorithms/localization/mode_uncertainty.hpp"
+
 namespace tactus::localization {
 
 namespace {
@@ -96,20 +98,33 @@ VotingModel fit_voting(const std::vector<TrainingGrasp>& grasps, const VotingPar
   return make_voting_model(params, std::move(app), std::move(rel), std::move(rel_theta), std::move(reachable));
 }
 
+namespace {
+
+// The votes of one observation; returns how many were cast.
+std::size_t vote(const VotingModel& model, const Observation& o, const Se2& to_common, std::vector<Neighbor>& nn,
+                 Se2Kde& votes) {
+  const VotingParams& p = model.params;
+  model.appearances.k_nearest(o.appearance_kpa, p.neighbors, nn);
+  const Se2 frame = to_common * patch_frame(o, p.use_patch_orientation);
+  for (const auto& m : nn) {
+    const Se2 rel{model.rel_position_m(0, m.index), model.rel_position_m(1, m.index),
+                  model.rel_theta[static_cast<std::size_t>(m.index)]};
+    votes.add(frame * rel, 1.0 / (m.distance + p.epsilon_kpa));
+  }
+  return nn.size();
+}
+
+// Cells closer than this in the common frame are one measurement site (one cell seen in several
+// frames); cell pitches are 2 cm, re-grasps move by centimetres.
+constexpr double kSameSiteM = 0.002;
+
+}  // namespace
+
 void cast_votes(const VotingModel& model, const std::vector<Observation>& observations,
                 const Se2& to_common, Se2Kde& votes) {
-  const VotingParams& p = model.params;
   std::vector<Neighbor> nn;
-  nn.reserve(static_cast<std::size_t>(p.neighbors));
-  for (const auto& o : observations) {
-    model.appearances.k_nearest(o.appearance_kpa, p.neighbors, nn);
-    const Se2 frame = to_common * patch_frame(o, p.use_patch_orientation);
-    for (const auto& m : nn) {
-      const Se2 rel{model.rel_position_m(0, m.index), model.rel_position_m(1, m.index),
-                    model.rel_theta[static_cast<std::size_t>(m.index)]};
-      votes.add(frame * rel, 1.0 / (m.distance + p.epsilon_kpa));
-    }
-  }
+  nn.reserve(static_cast<std::size_t>(model.params.neighbors));
+  for (const auto& o : observations) vote(model, o, to_common, nn, votes);
 }
 
 PoseEstimate infer_voting(const VotingModel& model, const std::vector<ObservedGrasp>& grasps) {
@@ -119,9 +134,26 @@ PoseEstimate infer_voting(const VotingModel& model, const std::vector<ObservedGr
   if (model.size() == 0 || est.observation_count == 0) return est;
   Se2Kde votes(model.params.bandwidth);
   votes.reserve(static_cast<std::size_t>(est.observation_count * model.params.neighbors));
-  for (const auto& g : grasps) cast_votes(model, g.observations, g.to_common, votes);
+  std::vector<Neighbor> nn;
+  nn.reserve(static_cast<std::size_t>(model.params.neighbors));
+  std::vector<Eigen::Vector2d> site_positions;
+  std::vector<int> site_of_vote;
+  site_of_vote.reserve(static_cast<std::size_t>(est.observation_count * model.params.neighbors));
+  for (const auto& g : grasps) {
+    for (const auto& o : g.observations) {
+      const Eigen::Vector2d at = g.to_common.apply(o.position_m);
+      int site = 0;
+      while (site < static_cast<int>(site_positions.size()) &&
+             (site_positions[static_cast<std::size_t>(site)] - at).squaredNorm() > kSameSiteM * kSameSiteM) {
+        ++site;
+      }
+      if (site == static_cast<int>(site_positions.size())) site_positions.push_back(at);
+      site_of_vote.insert(site_of_vote.end(), vote(model, o, g.to_common, nn, votes), site);
+    }
+  }
   est.vote_count = static_cast<int>(votes.size());
   est.modes = find_modes(votes, model.params.mean_shift);
+  attach_particle_uncertainty(votes, est.modes, site_of_vote);
   model.reachable.rank(est.modes);
   if (est.modes.empty()) return est;
   est.valid = true;

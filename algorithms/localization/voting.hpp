@@ -75,6 +75,8 @@ VotingModel make_voting_model(const VotingParams& params, Eigen::MatrixXd appear
 void cast_votes(const VotingModel& model, const std::vector<Observation>& observations,
                 const Se2& to_common, Se2Kde& votes);
 
+// Every mode carries its weight and covariance (mode_uncertainty.hpp: the votes' spread over the
+// number of distinct cell positions that voted for it).
 PoseEstimate infer_voting(const VotingModel& model, const std::vector<ObservedGrasp>& grasps);
 
 }  // namespace tactus::localization

@@ -150,6 +150,23 @@ class TactilePanel final : public Panel {
     };
     const auto& t = shown->truth;
     pose_marker(0.01 * t.x_cm, 0.01 * t.y_cm, t.angle_deg * 3.14159265358979 / 180.0, IM_COL32(80, 255, 80, 255), 6.0f);
+    // Each mode's 1-sigma position ellipse and its angle spread (the handle direction -+ one sd).
+    for (std::size_t k = 0; k < shown->ellipses.size(); ++k) {
+      const ModeEllipse& el = shown->ellipses[k];
+      const ImU32 color = k == 0 ? IM_COL32(255, 60, 200, 200) : IM_COL32(255, 170, 60, 170);
+      std::vector<ImVec2> pts;
+      for (const auto& q : el.outline_m) {
+        const Eigen::Vector2d c = geo.canvas_point(q);
+        pts.push_back(ImVec2(o.x + float(c.x()), o.y + float(c.y())));
+      }
+      if (pts.size() > 2) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), color, ImDrawFlags_Closed, 1.5f);
+      const Eigen::Vector2d c0 = geo.canvas_point(el.center_m);
+      for (double side : {-1.0, 1.0}) {
+        const double a = el.angle_rad + side * el.angle_spread_rad;
+        const Eigen::Vector2d tip = geo.canvas_point(el.center_m + 0.03 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+        dl->AddLine(ImVec2(o.x + float(c0.x()), o.y + float(c0.y())), ImVec2(o.x + float(tip.x()), o.y + float(tip.y())), color, 1.0f);
+      }
+    }
     if (shown->estimate && shown->estimate->valid) {
       const auto& modes = shown->estimate->modes;
       if (modes.size() > 1) pose_marker(modes[1].pose.x, modes[1].pose.y, modes[1].pose.theta, IM_COL32(255, 170, 60, 220), 4.0f);

@@ -51,23 +51,81 @@ Json pose_json(const scene::InHandPose& p) {
   return {{"x_cm", p.x_cm}, {"y_cm", p.y_cm}, {"angle_deg", p.angle_deg}};
 }
 
+scene::InHandPose read_pose(const Json& j, const std::string& at) {
+  jf::require_known_keys(j, {"x_cm", "y_cm", "angle_deg"}, at);
+  scene::InHandPose p;
+  p.x_cm = jf::finite_number(jf::member(j, "x_cm", at), at + ".x_cm");
+  p.y_cm = jf::finite_number(jf::member(j, "y_cm", at), at + ".y_cm");
+  p.angle_deg = jf::finite_number(jf::member(j, "angle_deg", at), at + ".angle_deg");
+  return p;
+}
+
 }  // namespace
 
-std::string frame_choice_name(FrameChoice c) { return c == FrameChoice::kLast ? "last" : "mean"; }
+std::string frame_choice_name(FrameChoice c) {
+  switch (c) {
+    case FrameChoice::kLast: return "last";
+    case FrameChoice::kMean: return "mean";
+    case FrameChoice::kFuse: return "fuse";
+  }
+  return "?";
+}
 
 FrameChoice frame_choice_from_name(const std::string& name) {
   if (name == "last") return FrameChoice::kLast;
   if (name == "mean") return FrameChoice::kMean;
-  throw InputError("frames '" + name + "' is not allowed; choose last|mean");
+  if (name == "fuse") return FrameChoice::kFuse;
+  throw InputError("frames '" + name + "' is not allowed; choose last|mean|fuse");
+}
+
+namespace {
+
+bool same_pose(const std::optional<scene::InHandPose>& a, const std::optional<scene::InHandPose>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  return !a || (a->x_cm == b->x_cm && a->y_cm == b->y_cm && a->angle_deg == b->angle_deg);
+}
+
+}  // namespace
+
+std::vector<GraspStage> grasp_stages(const GraspRecord& grasp) {
+  if (grasp.frames.empty()) throw InputError("grasp " + std::to_string(grasp.index) + " has no tactile frame");
+  std::vector<GraspStage> stages(1);
+  stages[0].true_pose = grasp.true_pose;
+  std::optional<scene::InHandPose> run_hand, run_truth;
+  for (std::size_t f = 0; f < grasp.frames.size(); ++f) {
+    const GraspFrame& fr = grasp.frames[f];
+    if (!fr.hand_pose) {
+      stages[0].frames.push_back(static_cast<int>(f));
+      continue;
+    }
+    if (stages.size() == 1 || !same_pose(run_hand, fr.hand_pose) || !same_pose(run_truth, fr.true_pose)) {
+      GraspStage s;
+      s.hand_pose = *fr.hand_pose;
+      s.true_pose = fr.true_pose ? fr.true_pose : grasp.true_pose;
+      stages.push_back(s);
+      run_hand = fr.hand_pose;
+      run_truth = fr.true_pose;
+    }
+    stages.back().frames.push_back(static_cast<int>(f));
+  }
+  return stages;
+}
+
+TactileImage stage_image(const GraspRecord& grasp, const GraspStage& stage) {
+  if (stage.frames.empty()) throw InputError("grasp " + std::to_string(grasp.index) + ": a stage without frames");
+  TactileImage mean = grasp.frames[static_cast<std::size_t>(stage.frames.front())].pressure;
+  for (std::size_t k = 1; k < stage.frames.size(); ++k) {
+    mean.pressure_kpa += grasp.frames[static_cast<std::size_t>(stage.frames[k])].pressure.pressure_kpa;
+  }
+  mean.pressure_kpa /= static_cast<double>(stage.frames.size());
+  return mean;
 }
 
 TactileImage grasp_image(const GraspRecord& grasp, FrameChoice choice) {
   if (grasp.frames.empty()) throw InputError("grasp " + std::to_string(grasp.index) + " has no tactile frame");
-  if (choice == FrameChoice::kLast) return grasp.frames.back().pressure;
-  TactileImage mean = grasp.frames.front().pressure;
-  for (std::size_t f = 1; f < grasp.frames.size(); ++f) mean.pressure_kpa += grasp.frames[f].pressure.pressure_kpa;
-  mean.pressure_kpa /= static_cast<double>(grasp.frames.size());
-  return mean;
+  const GraspStage first = grasp_stages(grasp).front();
+  if (choice == FrameChoice::kLast) return grasp.frames[static_cast<std::size_t>(first.frames.back())].pressure;
+  return stage_image(grasp, first);
 }
 
 void validate_grasp_dataset(const GraspDataset& d) {
@@ -97,10 +155,21 @@ void validate_grasp_dataset(const GraspDataset& d) {
       throw InputError(at + ": true pose is not finite");
     }
     if (g.frames.empty()) throw InputError(at + ": no tactile frame");
+    if (g.frames.front().hand_pose) {
+      throw InputError(at + ", frame 0: has a hand_pose; the first frame defines the grasp's hand plane");
+    }
     for (std::size_t f = 0; f < g.frames.size(); ++f) {
       const auto& fr = g.frames[f];
       const std::string af = at + ", frame " + std::to_string(f);
       if (!std::isfinite(fr.t_s)) throw InputError(af + ": time is not finite");
+      for (const auto* p : {&fr.hand_pose, &fr.true_pose}) {
+        if (*p && !(std::isfinite((*p)->x_cm) && std::isfinite((*p)->y_cm) && std::isfinite((*p)->angle_deg))) {
+          throw InputError(af + ": hand_pose or true_pose is not finite");
+        }
+      }
+      if (fr.true_pose && !fr.hand_pose) {
+        throw InputError(af + ": true_pose without hand_pose; frames of the grasp's own hand plane use the grasp's true_pose");
+      }
       if (!fr.pressure.layout || fr.pressure.pressure_kpa.size() != d.layout->total_cells()) {
         throw InputError(af + ": expected " + std::to_string(d.layout->total_cells()) + " pressure values");
       }
@@ -134,7 +203,10 @@ std::string format_grasp_dataset(const GraspDataset& d) {
     for (const auto& f : g.frames) {
       // The image is written in the dataset's layout (same cell count, checked above).
       const TactileImage img(d.layout, f.pressure.pressure_kpa);
-      frames.push_back({{"t", f.t_s}, {"pressure_kpa", image_to_json(*img.layout, img.pressure_kpa.data())}});
+      Json fj = {{"t", f.t_s}, {"pressure_kpa", image_to_json(*img.layout, img.pressure_kpa.data())}};
+      if (f.hand_pose) fj["hand_pose"] = pose_json(*f.hand_pose);
+      if (f.true_pose) fj["true_pose"] = pose_json(*f.true_pose);
+      frames.push_back(std::move(fj));
     }
     line["frames"] = std::move(frames);
     if (!g.info.empty()) line["info"] = info_json(g.info);
@@ -208,24 +280,24 @@ GraspDataset parse_grasp_dataset(const std::string& text, const std::string& sou
       throw InputError(where + ": index: grasp " + std::to_string(g.index) + " appears twice");
     }
     const Json& tp = jf::member(j, "true_pose", where);
-    if (!tp.is_null()) {
-      const std::string at = where + ": true_pose";
-      jf::require_known_keys(tp, {"x_cm", "y_cm", "angle_deg"}, at);
-      scene::InHandPose p;
-      p.x_cm = jf::finite_number(jf::member(tp, "x_cm", at), at + ".x_cm");
-      p.y_cm = jf::finite_number(jf::member(tp, "y_cm", at), at + ".y_cm");
-      p.angle_deg = jf::finite_number(jf::member(tp, "angle_deg", at), at + ".angle_deg");
-      g.true_pose = p;
-    }
+    if (!tp.is_null()) g.true_pose = read_pose(tp, where + ": true_pose");
     const Json& frames = jf::member(j, "frames", where);
     if (!frames.is_array() || frames.empty()) {
       throw InputError(where + ": frames: expected a non-empty list of frames");
     }
     for (std::size_t f = 0; f < frames.size(); ++f) {
       const std::string at = where + ": frames[" + std::to_string(f) + "]";
-      jf::require_known_keys(frames[f], {"t", "pressure_kpa"}, at);
+      jf::require_known_keys(frames[f], {"t", "pressure_kpa", "hand_pose", "true_pose"}, at);
       GraspFrame fr;
       fr.t_s = jf::finite_number(jf::member(frames[f], "t", at), at + ".t");
+      if (frames[f].contains("hand_pose")) fr.hand_pose = read_pose(frames[f]["hand_pose"], at + ".hand_pose");
+      if (frames[f].contains("true_pose")) fr.true_pose = read_pose(frames[f]["true_pose"], at + ".true_pose");
+      if (f == 0 && fr.hand_pose) {
+        throw InputError(at + ".hand_pose: not allowed on the first frame (it defines the grasp's hand plane)");
+      }
+      if (fr.true_pose && !fr.hand_pose) {
+        throw InputError(at + ".true_pose: only with a hand_pose (frames of the grasp's own hand plane use the grasp's true_pose)");
+      }
       const Json& pads = jf::member(frames[f], "pressure_kpa", at);
       const int pad_count = d.layout->pad_count();
       if (!pads.is_array() || static_cast<int>(pads.size()) != pad_count) {

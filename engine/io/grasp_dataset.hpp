@@ -11,7 +11,8 @@
 //      "notes": "...", "info": {"NAME": number, ...}}           (notes and info optional)
 //   then one line per grasp:
 //     {"index": 0, "true_pose": {"x_cm": .., "y_cm": .., "angle_deg": ..} | null,
-//      "frames": [{"t": 0.52, "pressure_kpa": [pad 0 rows x cols, pad 1 rows x cols, ...]}, ...],
+//      "frames": [{"t": 0.52, "pressure_kpa": [pad 0 rows x cols, pad 1 rows x cols, ...],
+//                  "hand_pose": {..}, "true_pose": {..}}, ...],     (the last two optional)
 //      "info": {"NAME": number, ...}}                             (info optional)
 //
 // Cell centres are in the hand plane (x along the pad columns, y along the rows towards the
@@ -36,6 +37,13 @@ inline constexpr int kGraspDatasetVersion = 1;
 struct GraspFrame {
   double t_s = 0.0;        // time stamp of the frame (file key "t")
   TactileImage pressure;   // layout must match the dataset's
+  // Exploratory motion (optional, absent in files without it): the pose of this frame's hand
+  // plane in the hand plane of the grasp's first frame as the robot commanded it (a re-grasp
+  // further along the handle), not as measured; absent = the same hand plane (frames at rest).
+  std::optional<scene::InHandPose> hand_pose;
+  // The object's true pose in this frame's hand plane when it differs from the grasp's
+  // true_pose (which is the pose at the first frame); absent = the grasp's true_pose.
+  std::optional<scene::InHandPose> true_pose;
 };
 
 struct GraspRecord {
@@ -59,10 +67,25 @@ struct GraspDataset {
 
 // Which image of a grasp's frames the localization uses: the last frame (after settling, the
 // default) or the mean of all frames (less noise when several frames were recorded at rest).
-enum class FrameChoice { kLast, kMean };
-std::string frame_choice_name(FrameChoice c);                // "last", "mean"
+// kFuse: every frame votes on its own (see grasp_stages); models are built from each stage's mean.
+enum class FrameChoice { kLast, kMean, kFuse };
+std::string frame_choice_name(FrameChoice c);                // "last", "mean", "fuse"
 FrameChoice frame_choice_from_name(const std::string& name);  // throws InputError naming the choices
+// kLast / kMean: the last or mean frame of the frames without a hand_pose (the thesis's grasp;
+// exploratory frames are ignored, so the single-frame protocol is the same on files with them).
+// kFuse: the mean of the frames without a hand_pose.
 TactileImage grasp_image(const GraspRecord& grasp, FrameChoice choice);
+
+// Consecutive frames of one hand plane: frames without a hand_pose form the first stage, and
+// each run of exploratory frames with one hand_pose and true_pose forms a further stage.
+struct GraspStage {
+  scene::InHandPose hand_pose;                 // in the first frame's hand plane; zero for the first stage
+  std::optional<scene::InHandPose> true_pose;  // the object's pose in this stage's hand plane
+  std::vector<int> frames;                     // indices into GraspRecord::frames
+};
+std::vector<GraspStage> grasp_stages(const GraspRecord& grasp);
+// Mean pressure image of the frames of a stage.
+TactileImage stage_image(const GraspRecord& grasp, const GraspStage& stage);
 
 // Checks a dataset before writing: layout, unique indices, at least one frame per grasp with the
 // dataset's cell count, finite numbers, a valid symmetry. Throws InputError naming the grasp.

@@ -9,6 +9,39 @@
 
 namespace tactus::tasks {
 
+namespace {
+
+// The re-grasp of GraspCollectionOptions::regrasp_cm, appended to `rec` as exploratory frames.
+void record_regrasp(const scene::SceneSpec& base, GraspRequest req, const scene::InHandPose& settled,
+                    double distance_cm, int frames, std::uint64_t seed, io::GraspRecord& rec) {
+  const double a = deg_to_rad(req.pose.angle_deg);
+  // The hand's motion M in its first hand plane: a pure translation along the intended axis.
+  const double mx = distance_cm * std::cos(a), my = distance_cm * std::sin(a);
+  // The object kept still while the hand moved: its pose in the new hand plane is M^-1 * settled.
+  req.pose = {settled.x_cm - mx, settled.y_cm - my, settled.angle_deg};
+  std::optional<GraspSession> again;
+  try {
+    again = perform_grasp(base, req, seed);
+  } catch (const InputError&) {  // the shifted pose does not fit in the hand: no exploration
+    rec.info["regrasp_failed"] = 1.0;
+    return;
+  }
+  const scene::InHandPose hand{mx, my, 0.0};
+  for (int f = 0; f < frames; ++f) {
+    if (f > 0) {
+      const long long n = again->sensor->frame_count();
+      while (again->sensor->frame_count() == n) again->world->step();
+    }
+    const auto& frame = f == 0 ? again->frame : again->sensor->latest();
+    io::GraspFrame gf{frame.t, frame.pressure, std::nullopt, std::nullopt};
+    gf.hand_pose = hand;
+    gf.true_pose = again->world->in_hand_pose(*again->world->held_object());
+    rec.frames.push_back(std::move(gf));
+  }
+}
+
+}  // namespace
+
 io::GraspDataset collect_grasps(const scene::SceneSpec& base, const scene::ObjectModel& object,
                                 const GraspCollectionOptions& o, std::uint64_t seed,
                                 const std::function<void(int, int)>& progress) {
@@ -27,6 +60,7 @@ io::GraspDataset collect_grasps(const scene::SceneSpec& base, const scene::Objec
   d.info["angle_min_deg"] = amin;
   d.info["angle_max_deg"] = amax;
   d.info["settle_s"] = o.settle_s;
+  if (o.regrasp_cm) d.info["regrasp_cm"] = *o.regrasp_cm;
   for (int i = 0; i < o.count; ++i) {
     Rng rng = master.split(static_cast<std::uint64_t>(i));
     std::optional<GraspSession> session;
@@ -56,13 +90,14 @@ io::GraspDataset collect_grasps(const scene::SceneSpec& base, const scene::Objec
     }
     io::GraspRecord rec;
     rec.index = i;
-    rec.frames.push_back({session->frame.t, session->frame.pressure});
+    rec.frames.push_back({session->frame.t, session->frame.pressure, std::nullopt, std::nullopt});
     for (int f = 1; f < o.frames; ++f) {
       const long long n = session->sensor->frame_count();
       while (session->sensor->frame_count() == n) session->world->step();
-      rec.frames.push_back({session->sensor->latest().t, session->sensor->latest().pressure});
+      rec.frames.push_back({session->sensor->latest().t, session->sensor->latest().pressure, std::nullopt, std::nullopt});
     }
     rec.true_pose = session->world->in_hand_pose(*session->world->held_object());
+    if (o.regrasp_cm) record_regrasp(base, req, *rec.true_pose, *o.regrasp_cm, o.frames, rng.next_u64() >> 1, rec);
     rec.info["opening_m"] = session->outcome.opening_m;
     rec.info["contact_count"] = session->outcome.contact_count;
     rec.info["requested_x_cm"] = req.pose.x_cm;

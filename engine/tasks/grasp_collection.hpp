@@ -22,6 +22,14 @@ struct GraspCollectionOptions {
   int frames = 1;            // consecutive frames recorded after settling
   double settle_s = 0.5;
   int max_attempts = 50;     // per grasp, for poses that would put the object inside the hand
+  // Exploratory re-grasp (unset: none): after the grasp's frames, the jaws open, the hand moves
+  // by this distance along the handle axis it meant to grasp at (the requested angle, towards the
+  // object's +x) and closes again; `frames` more frames are recorded with that commanded motion
+  // as their hand_pose and the object's true pose in the new hand plane. In the simulation the
+  // re-grasp is a fresh grasp of the object at the pose the commanded motion predicts (the object
+  // kept still while the jaws were open), so it settles on its own, as a real re-grasp would.
+  // A re-grasp that does not fit in the hand is left out of that grasp's record.
+  std::optional<double> regrasp_cm;
 };
 
 io::GraspDataset collect_grasps(const scene::SceneSpec& base, const scene::ObjectModel& object,

@@ -1,11 +1,13 @@
 #include "engine/tasks/localization_eval.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "algorithms/common/angles.hpp"
 #include "algorithms/common/error.hpp"
 #include "algorithms/common/rng.hpp"
+#include "algorithms/localization/mode_uncertainty.hpp"
 #include "algorithms/localization/pose_error.hpp"
 
 namespace tactus::tasks {
@@ -51,13 +53,81 @@ std::vector<loc::Observation> grasp_observations(const io::GraspRecord& grasp, c
   return loc::extract_observations(io::grasp_image(grasp, setup.frames), setup.features);
 }
 
+std::vector<loc::TrainingGrasp> grasp_training_parts(const io::GraspRecord& grasp, const LocalizationSetup& setup) {
+  std::vector<loc::TrainingGrasp> out;
+  out.push_back({grasp_observations(grasp, setup), pose_from_in_hand(true_pose_of(grasp))});
+  if (!setup.explore) return out;
+  const auto stages = io::grasp_stages(grasp);
+  for (std::size_t s = 1; s < stages.size(); ++s) {
+    if (!stages[s].true_pose) continue;
+    out.push_back({loc::extract_observations(io::stage_image(grasp, stages[s]), setup.features),
+                   pose_from_in_hand(*stages[s].true_pose)});
+  }
+  return out;
+}
+
+std::vector<loc::ObservedGrasp> grasp_observed_parts(const io::GraspRecord& grasp, const LocalizationSetup& setup) {
+  const auto stages = io::grasp_stages(grasp);
+  std::vector<loc::ObservedGrasp> out;
+  const std::size_t used = setup.explore ? stages.size() : 1;
+  for (std::size_t s = 0; s < used; ++s) {
+    const Se2 to_first = s == 0 ? Se2::identity() : pose_from_in_hand(stages[s].hand_pose);
+    if (setup.frames == io::FrameChoice::kFuse) {
+      for (int f : stages[s].frames) {
+        out.push_back({loc::extract_observations(grasp.frames[static_cast<std::size_t>(f)].pressure, setup.features),
+                       to_first});
+      }
+    } else if (setup.frames == io::FrameChoice::kLast) {
+      out.push_back({loc::extract_observations(grasp.frames[static_cast<std::size_t>(stages[s].frames.back())].pressure,
+                                               setup.features),
+                     to_first});
+    } else {
+      out.push_back({loc::extract_observations(io::stage_image(grasp, stages[s]), setup.features), to_first});
+    }
+  }
+  return out;
+}
+
+void add_to_calibration(UncertaintyCalibration& c, const loc::PoseMode& best, const Se2& truth, double symmetry_rad) {
+  double da = angle_diff(best.pose.theta, truth.theta);
+  if (symmetry_rad > 0.0) {
+    // The signed difference to the nearest symmetric copy of the truth.
+    da = da - symmetry_rad * std::round(da / symmetry_rad);
+  }
+  const Eigen::Vector3d e(best.pose.x - truth.x, best.pose.y - truth.y, da);
+  const Eigen::Vector3d sd = best.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  auto within = [&](int axis, double k) { return std::abs(e(axis)) <= k * sd(axis) ? 1 : 0; };
+  ++c.trials;
+  c.x_1sd += within(0, 1.0);
+  c.x_2sd += within(0, 2.0);
+  c.y_1sd += within(1, 1.0);
+  c.y_2sd += within(1, 2.0);
+  c.angle_1sd += within(2, 1.0);
+  c.angle_2sd += within(2, 2.0);
+  const double m2 = loc::position_mahalanobis2(best, e.head<2>());
+  c.position_1sd += m2 <= 1.0 ? 1 : 0;
+  c.position_2sd += m2 <= 4.0 ? 1 : 0;
+  c.mean_sd_x_cm += sd(0) * kCmPerM;
+  c.mean_sd_y_cm += sd(1) * kCmPerM;
+  c.mean_sd_angle_deg += rad_to_deg(sd(2));
+  c.mean_weight += best.weight;
+}
+
+void finish_calibration(UncertaintyCalibration& c) {
+  if (c.trials == 0) return;
+  const double n = static_cast<double>(c.trials);
+  c.mean_sd_x_cm /= n;
+  c.mean_sd_y_cm /= n;
+  c.mean_sd_angle_deg /= n;
+  c.mean_weight /= n;
+}
+
 std::vector<loc::TrainingGrasp> training_grasps(const io::GraspDataset& data, const std::vector<int>& positions,
                                                 const LocalizationSetup& setup) {
   std::vector<loc::TrainingGrasp> out;
   out.reserve(positions.size());
   for (int i : positions) {
-    const auto& g = data.grasps[static_cast<std::size_t>(i)];
-    out.push_back({grasp_observations(g, setup), pose_from_in_hand(true_pose_of(g))});
+    for (auto& part : grasp_training_parts(data.grasps[static_cast<std::size_t>(i)], setup)) out.push_back(std::move(part));
   }
   return out;
 }
@@ -94,9 +164,13 @@ LocalizationEvaluation evaluate_localization(const io::GraspDataset& data, const
     groups = leave_group_out_groups(n, group_size, setup.seed);
   }
   // Features once per grasp, shared by every fold.
-  std::vector<loc::TrainingGrasp> all;
+  std::vector<std::vector<loc::TrainingGrasp>> all;
+  std::vector<std::vector<loc::ObservedGrasp>> seen;
   all.reserve(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) all.push_back(training_grasps(data, {i}, setup).front());
+  for (int i = 0; i < n; ++i) {
+    all.push_back(grasp_training_parts(data.grasps[static_cast<std::size_t>(i)], setup));
+    seen.push_back(grasp_observed_parts(data.grasps[static_cast<std::size_t>(i)], setup));
+  }
 
   LocalizationEvaluation ev;
   ev.object = data.object;
@@ -113,21 +187,23 @@ LocalizationEvaluation evaluate_localization(const io::GraspDataset& data, const
     for (int i : group) held[static_cast<std::size_t>(i)] = 1;
     std::vector<loc::TrainingGrasp> train;
     for (int i = 0; i < n; ++i) {
-      if (!held[static_cast<std::size_t>(i)]) train.push_back(all[static_cast<std::size_t>(i)]);
+      if (held[static_cast<std::size_t>(i)]) continue;
+      for (const auto& part : all[static_cast<std::size_t>(i)]) train.push_back(part);
     }
     const auto model = loc::fit_model(setup.method, train, setup.params, trial_seed(setup.seed, static_cast<int>(t), 0));
-    const Se2 ref = all[static_cast<std::size_t>(group.front())].object_pose;
+    const Se2 ref = all[static_cast<std::size_t>(group.front())].front().object_pose;
     std::vector<loc::ObservedGrasp> observed;
     LocalizationTrial trial;
     for (int i : group) {
-      const auto& g = all[static_cast<std::size_t>(i)];
-      observed.push_back({g.observations, ref * g.object_pose.inverse()});
+      const Se2 to_ref = ref * all[static_cast<std::size_t>(i)].front().object_pose.inverse();
+      for (const auto& part : seen[static_cast<std::size_t>(i)]) observed.push_back({part.observations, to_ref * part.to_common});
       trial.grasp_indices.push_back(data.grasps[static_cast<std::size_t>(i)].index);
     }
     trial.truth = ref;
     trial.estimate = loc::infer_pose(model, observed, trial_seed(setup.seed, static_cast<int>(t), 1));
     const Se2 scored = trial.estimate.valid ? trial.estimate.pose : Se2::identity();
     if (!trial.estimate.valid) ++ev.failed;
+    if (trial.estimate.valid) add_to_calibration(ev.calibration, trial.estimate.modes.front(), ref, symmetry);
     const loc::PoseError e = loc::pose_error(scored, ref, symmetry);
     trial.position_error_cm = e.position_m * kCmPerM;
     trial.angle_error_deg = rad_to_deg(e.angle_rad);
@@ -135,6 +211,7 @@ LocalizationEvaluation evaluate_localization(const io::GraspDataset& data, const
     sum_ang += trial.angle_error_deg;
     ev.trials.push_back(std::move(trial));
   }
+  finish_calibration(ev.calibration);
   ev.mean_position_error_cm = sum_pos / static_cast<double>(ev.trials.size());
   ev.mean_angle_error_deg = sum_ang / static_cast<double>(ev.trials.size());
   return ev;

@@ -32,7 +32,24 @@ struct LocalizationSetup {
   localization::LocalizerParams params;
   localization::FeatureParams features;
   io::FrameChoice frames = io::FrameChoice::kLast;
+  // Use the grasps' exploratory stages (a re-grasp further along the handle, frames with a
+  // hand_pose) as well: in the model, each stage with its own true pose; in inference, every
+  // stage mapped into the grasp's first hand plane by its commanded hand_pose. Off: the thesis's
+  // single grasp (exploratory frames ignored).
+  bool explore = false;
   std::uint64_t seed = 0;  // l10o grouping and every random draw of the methods
+};
+
+// How often the best mode's reported covariance covers the true error, over the trials with an
+// estimate. Per axis (x, y, angle): |error| within 1 and 2 standard deviations (a Gaussian: 68.3 %
+// and 95.4 %). Position in 2-D: Mahalanobis distance within 1 and 2 (a 2-D Gaussian: 39.3 % and
+// 86.5 %). The angle error is the signed smallest difference modulo the object's symmetry.
+struct UncertaintyCalibration {
+  int trials = 0;
+  int x_1sd = 0, x_2sd = 0, y_1sd = 0, y_2sd = 0, angle_1sd = 0, angle_2sd = 0;
+  int position_1sd = 0, position_2sd = 0;
+  double mean_sd_x_cm = 0.0, mean_sd_y_cm = 0.0, mean_sd_angle_deg = 0.0;
+  double mean_weight = 0.0;  // mean evidence share of the best mode
 };
 
 struct LocalizationTrial {
@@ -52,6 +69,7 @@ struct LocalizationEvaluation {
   double mean_position_error_cm = 0.0;
   double mean_angle_error_deg = 0.0;
   int failed = 0;
+  UncertaintyCalibration calibration;
   std::vector<LocalizationTrial> trials;
 };
 
@@ -62,6 +80,22 @@ scene::InHandPose in_hand_from_pose(const Se2& p);
 // The observations of a grasp (features of its chosen frame).
 std::vector<localization::Observation> grasp_observations(const io::GraspRecord& grasp,
                                                           const LocalizationSetup& setup);
+
+// What one grasp contributes to a model: the chosen image of its first stage with its true pose,
+// and with setup.explore the mean image of every further stage that has a true pose.
+std::vector<localization::TrainingGrasp> grasp_training_parts(const io::GraspRecord& grasp,
+                                                              const LocalizationSetup& setup);
+// What one grasp gives to localize from, in its first hand plane: the chosen image of its first
+// stage (with frames kFuse: every frame on its own) and with setup.explore every further stage
+// mapped by its commanded hand_pose.
+std::vector<localization::ObservedGrasp> grasp_observed_parts(const io::GraspRecord& grasp,
+                                                              const LocalizationSetup& setup);
+
+// Adds one trial's best mode to a calibration (error = estimate - truth).
+void add_to_calibration(UncertaintyCalibration& c, const localization::PoseMode& best, const Se2& truth,
+                        double symmetry_rad);
+// Turns the sums of add_to_calibration into means (call once, after the last trial).
+void finish_calibration(UncertaintyCalibration& c);
 
 // Training grasps for a model (every grasp needs a true pose; InputError names the one without).
 std::vector<localization::TrainingGrasp> training_grasps(const io::GraspDataset& data,

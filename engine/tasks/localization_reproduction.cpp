@@ -9,6 +9,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "algorithms/common/angles.hpp"
@@ -102,7 +103,9 @@ void run_parallel(std::vector<std::function<void()>>& tasks, int threads) {
   }
 }
 
-const LocalizationEvaluation& evaluation(const LocalizationReproductionObject& o, std::size_t method, CrossValidation cv) {
+const LocalizationEvaluation& evaluation(const LocalizationReproductionObject& o, std::size_t method, CrossValidation cv,
+                                        bool evidence = false) {
+  if (evidence) return cv == CrossValidation::kLeaveOneOut ? o.loo_evidence[method] : o.l10o_evidence[method];
   return cv == CrossValidation::kLeaveOneOut ? o.loo[method] : o.l10o[method];
 }
 
@@ -130,11 +133,11 @@ std::optional<Cell> thesis_average(const LocalizationReproduction& r, loc::Metho
   return Cell{sum.position_cm / n, sum.angle_deg / n};
 }
 
-Cell our_average(const LocalizationReproduction& r, std::size_t method, CrossValidation cv) {
+Cell our_average(const LocalizationReproduction& r, std::size_t method, CrossValidation cv, bool evidence) {
   Cell c;
   for (const auto& o : r.objects) {
-    c.position_cm += evaluation(o, method, cv).mean_position_error_cm;
-    c.angle_deg += evaluation(o, method, cv).mean_angle_error_deg;
+    c.position_cm += evaluation(o, method, cv, evidence).mean_position_error_cm;
+    c.angle_deg += evaluation(o, method, cv, evidence).mean_angle_error_deg;
   }
   const double n = static_cast<double>(std::max<std::size_t>(1, r.objects.size()));
   return {c.position_cm / n, c.angle_deg / n};
@@ -202,6 +205,8 @@ CloudPanel aligned_clouds(const LocalizationReproductionObject& o, const Localiz
 
 }  // namespace
 
+bool has_new_evidence(const LocalizationReproductionOptions& o) { return o.frames_per_grasp > 1 || o.regrasp_cm.has_value(); }
+
 std::uint64_t reproduction_object_seed(std::uint64_t seed, int position) {
   return Rng(seed).split(static_cast<std::uint64_t>(position)).next_u64() >> 1;  // < 2^63 (CLI range)
 }
@@ -258,11 +263,18 @@ LocalizationReproduction reproduce_localization(const LocalizationReproductionOp
       GraspCollectionOptions c;
       c.count = options.grasps_per_object;
       c.grip_force_n = options.grip_force_n;
+      c.frames = options.frames_per_grasp;
+      const auto& ro = options.regrasp_objects;
+      if (std::find(ro.begin(), ro.end(), options.objects[i]) != ro.end()) c.regrasp_cm = options.regrasp_cm;
       auto& o = r.objects[i];
       o.object = models[i].name;
       o.data = collect_grasps(base, models[i], c, reproduction_object_seed(options.seed, static_cast<int>(i)));
       o.loo.resize(n_m);
       o.l10o.resize(n_m);
+      if (has_new_evidence(options)) {
+        o.loo_evidence.resize(n_m);
+        o.l10o_evidence.resize(n_m);
+      }
       say("reproduce localization: " + std::to_string(c.count) + " grasps of " + o.object + " collected");
     });
   }
@@ -273,26 +285,35 @@ LocalizationReproduction reproduce_localization(const LocalizationReproductionOp
     std::size_t object, method;
     CrossValidation cv;
     int cost;
+    bool evidence;
   };
   std::vector<Job> jobs;
-  for (std::size_t i = 0; i < n_obj; ++i) {
-    for (std::size_t m = 0; m < n_m; ++m) {
-      const int weight = options.methods[m] == loc::Method::kPhor ? 100 : options.methods[m] == loc::Method::kIcp ? 10 : 1;
-      jobs.push_back({i, m, CrossValidation::kLeaveOneOut, weight * options.grasps_per_object});
-      jobs.push_back({i, m, CrossValidation::kLeaveGroupOut, weight * (options.grasps_per_object / options.group_size + 1)});
+  for (int pass = 0; pass < (has_new_evidence(options) ? 2 : 1); ++pass) {
+    for (std::size_t i = 0; i < n_obj; ++i) {
+      for (std::size_t m = 0; m < n_m; ++m) {
+        const int weight = options.methods[m] == loc::Method::kPhor ? 100 : options.methods[m] == loc::Method::kIcp ? 10 : 1;
+        jobs.push_back({i, m, CrossValidation::kLeaveOneOut, weight * options.grasps_per_object, pass == 1});
+        jobs.push_back({i, m, CrossValidation::kLeaveGroupOut, weight * (options.grasps_per_object / options.group_size + 1),
+                        pass == 1});
+      }
     }
   }
   std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.cost > b.cost; });
   std::vector<std::function<void()>> evaluate;
   for (const Job& j : jobs) {
     evaluate.emplace_back([&, j] {
-      LocalizationSetup setup = options.setup;
+      LocalizationSetup setup = j.evidence ? options.evidence_setup : options.setup;
+      if (j.evidence) {  // the method parameters are the thesis protocol's; only the evidence differs
+        setup.params = options.setup.params;
+        setup.features = options.setup.features;
+      }
       setup.method = options.methods[j.method];
       setup.seed = options.seed;
       auto& o = r.objects[j.object];
-      auto& slot = j.cv == CrossValidation::kLeaveOneOut ? o.loo[j.method] : o.l10o[j.method];
+      auto& slot = j.cv == CrossValidation::kLeaveOneOut ? (j.evidence ? o.loo_evidence : o.loo)[j.method]
+                                                         : (j.evidence ? o.l10o_evidence : o.l10o)[j.method];
       slot = evaluate_localization(o.data, setup, j.cv, options.group_size);
-      say("reproduce localization: " + o.object + " " + loc::method_name(setup.method) + " " +
+      say("reproduce localization: " + o.object + " " + loc::method_name(setup.method) + " " + (j.evidence ? "(new evidence) " : "") +
           cross_validation_name(j.cv) + ": " + fixed(slot.mean_position_error_cm) + " cm, " +
           fixed(slot.mean_angle_error_deg) + " deg");
     });
@@ -314,11 +335,12 @@ LocalizationReproduction reproduce_localization(const LocalizationReproductionOp
   return r;
 }
 
-std::string localization_table_markdown(const LocalizationReproduction& r, CrossValidation cv) {
+std::string localization_table_markdown(const LocalizationReproduction& r, CrossValidation cv, bool evidence) {
+  if (evidence && !has_new_evidence(r.options)) throw std::logic_error("localization tables: no new evidence in this run");
   const bool loo = cv == CrossValidation::kLeaveOneOut;
   const auto& o = r.options;
   std::ostringstream s;
-  s << "Table " << (loo ? "4.1" : "4.2") << " (simulated): mean absolute errors of pose estimation with "
+  s << "Table " << (loo ? "4.1" : "4.2") << (evidence ? " with new evidence" : "") << " (simulated): mean absolute errors of pose estimation with "
     << (loo ? "leave-one-out" : "leave-" + std::to_string(o.group_size) + "-out") << " cross-validation of "
     << o.grasps_per_object << " grasps per object. Position: cm, angle: degree. Each cell: ours (thesis).\n\n";
   s << "| Object |";
@@ -329,7 +351,7 @@ std::string localization_table_markdown(const LocalizationReproduction& r, Cross
   for (const auto& obj : r.objects) {
     s << "| " << display_name(obj.object) << " |";
     for (std::size_t m = 0; m < o.methods.size(); ++m) {
-      const auto& ev = evaluation(obj, m, cv);
+      const auto& ev = evaluation(obj, m, cv, evidence);
       const auto t = thesis_localization_figure(obj.object, o.methods[m], cv);
       s << " " << with_thesis(ev.mean_position_error_cm, t ? std::optional(t->position_cm) : std::nullopt) << " | "
         << with_thesis(ev.mean_angle_error_deg, t ? std::optional(t->angle_deg) : std::nullopt) << " |";
@@ -338,7 +360,7 @@ std::string localization_table_markdown(const LocalizationReproduction& r, Cross
   }
   s << "| **Average** |";
   for (std::size_t m = 0; m < o.methods.size(); ++m) {
-    const Cell ours = our_average(r, m, cv);
+    const Cell ours = our_average(r, m, cv, evidence);
     const auto t = thesis_average(r, o.methods[m], cv);
     s << " **" << with_thesis(ours.position_cm, t ? std::optional(t->position_cm) : std::nullopt) << "** | **"
       << with_thesis(ours.angle_deg, t ? std::optional(t->angle_deg) : std::nullopt) << "** |";
@@ -352,6 +374,17 @@ std::string localization_table_markdown(const LocalizationReproduction& r, Cross
       << " degrees, gaps up to " << fixed(rad_to_deg(o.setup.params.voting.prior.fill_gap_rad), 0) << " degrees filled)";
   }
   s << ". Thesis: 40 real grasps per tool (section 4.2.2).";
+  if (evidence) {
+    s << " New evidence: " << o.frames_per_grasp << " frame(s) per grasp at rest, each voting on its own";
+    if (o.regrasp_cm) {
+      s << ", and for";
+      for (const auto& name : o.regrasp_objects) s << " " << name;
+      s << " a re-grasp " << fixed(*o.regrasp_cm, 1)
+        << " cm further along the handle, its frames mapped into the first hand plane by the commanded hand motion (not "
+           "the true one)";
+    }
+    s << "; models from the mean frame of each grasp (and re-grasp, at its own true pose).";
+  }
   if (!loo) {
     s << " Each group's grasps are mapped into the first one's hand plane by their known relative poses, as "
          "if one pose were observed " << o.group_size << " times.";
@@ -360,7 +393,7 @@ std::string localization_table_markdown(const LocalizationReproduction& r, Cross
   // Failures: trials without a single observation, scored at the hand origin.
   std::vector<std::string> failed;
   for (const auto& obj : r.objects) {
-    const auto& ev = evaluation(obj, 0, cv);
+    const auto& ev = evaluation(obj, 0, cv, evidence);
     if (ev.failed > 0) {
       failed.push_back(display_name(obj.object) + " " + std::to_string(ev.failed) + " of " +
                        std::to_string(ev.trials.size()));
@@ -374,14 +407,15 @@ std::string localization_table_markdown(const LocalizationReproduction& r, Cross
   return s.str();
 }
 
-std::string localization_table_csv(const LocalizationReproduction& r, CrossValidation cv) {
+std::string localization_table_csv(const LocalizationReproduction& r, CrossValidation cv, bool evidence) {
+  if (evidence && !has_new_evidence(r.options)) throw std::logic_error("localization tables: no new evidence in this run");
   const auto& o = r.options;
   std::ostringstream s;
   const auto num = [](double v) { return fixed(v, 4); };
   s << "object,method,cv,position_cm,angle_deg,failed,trials,thesis_position_cm,thesis_angle_deg\n";
   for (const auto& obj : r.objects) {
     for (std::size_t m = 0; m < o.methods.size(); ++m) {
-      const auto& ev = evaluation(obj, m, cv);
+      const auto& ev = evaluation(obj, m, cv, evidence);
       const auto t = thesis_localization_figure(obj.object, o.methods[m], cv);
       s << obj.object << "," << loc::method_name(o.methods[m]) << "," << cross_validation_name(cv) << ","
         << num(ev.mean_position_error_cm) << "," << num(ev.mean_angle_error_deg) << "," << ev.failed << ","
@@ -389,17 +423,81 @@ std::string localization_table_csv(const LocalizationReproduction& r, CrossValid
     }
   }
   for (std::size_t m = 0; m < o.methods.size(); ++m) {
-    const Cell ours = our_average(r, m, cv);
+    const Cell ours = our_average(r, m, cv, evidence);
     const auto t = thesis_average(r, o.methods[m], cv);
     int failed = 0;
     std::size_t trials = 0;
     for (const auto& obj : r.objects) {
-      failed += evaluation(obj, m, cv).failed;
-      trials += evaluation(obj, m, cv).trials.size();
+      failed += evaluation(obj, m, cv, evidence).failed;
+      trials += evaluation(obj, m, cv, evidence).trials.size();
     }
     s << "average," << loc::method_name(o.methods[m]) << "," << cross_validation_name(cv) << "," << num(ours.position_cm)
       << "," << num(ours.angle_deg) << "," << failed << "," << trials << "," << (t ? num(t->position_cm) : "") << ","
       << (t ? num(t->angle_deg) : "") << "\n";
+  }
+  return s.str();
+}
+
+namespace {
+
+struct CalibrationLine {
+  std::string object, method, cv, protocol;
+  const UncertaintyCalibration* c;
+};
+
+std::vector<CalibrationLine> calibration_lines(const LocalizationReproduction& r) {
+  std::vector<CalibrationLine> out;
+  const bool ev = has_new_evidence(r.options);
+  for (const auto& obj : r.objects) {
+    for (std::size_t m = 0; m < r.options.methods.size(); ++m) {
+      for (int p = 0; p < (ev ? 2 : 1); ++p) {
+        for (auto cv : {CrossValidation::kLeaveOneOut, CrossValidation::kLeaveGroupOut}) {
+          out.push_back({obj.object, loc::method_name(r.options.methods[m]), cross_validation_name(cv),
+                         p == 0 ? "thesis" : "evidence", &evaluation(obj, m, cv, p == 1).calibration});
+        }
+      }
+    }
+  }
+  return out;
+}
+
+double fraction(int k, int n) { return n > 0 ? static_cast<double>(k) / n : 0.0; }
+
+}  // namespace
+
+std::string uncertainty_calibration_markdown(const LocalizationReproduction& r) {
+  std::ostringstream s;
+  s << "Calibration of the reported uncertainty: the fraction of held-out trials whose error (best mode - truth) lies "
+       "within 1 and 2 standard deviations of the best mode's covariance, per axis (a Gaussian: 68 % / 95 %) and as a "
+       "2-D position Mahalanobis distance (a 2-D Gaussian: 39 % / 86 %). sd: the mean reported standard deviations; "
+       "weight: the mean evidence share of the best mode.\n\n";
+  s << "| object | method | cv | protocol | trials | x 1sd / 2sd | y 1sd / 2sd | angle 1sd / 2sd | position 2-D 1sd / 2sd | sd x / y cm | sd angle deg | weight |\n";
+  s << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto pct = [](int k, int n) { return fixed(100.0 * fraction(k, n), 0) + " %"; };
+  for (const auto& l : calibration_lines(r)) {
+    const auto& c = *l.c;
+    s << "| " << display_name(l.object) << " | " << l.method << " | " << l.cv << " | " << l.protocol << " | " << c.trials
+      << " | " << pct(c.x_1sd, c.trials) << " / " << pct(c.x_2sd, c.trials) << " | " << pct(c.y_1sd, c.trials) << " / "
+      << pct(c.y_2sd, c.trials) << " | " << pct(c.angle_1sd, c.trials) << " / " << pct(c.angle_2sd, c.trials) << " | "
+      << pct(c.position_1sd, c.trials) << " / " << pct(c.position_2sd, c.trials) << " | " << fixed(c.mean_sd_x_cm) << " / "
+      << fixed(c.mean_sd_y_cm) << " | " << fixed(c.mean_sd_angle_deg) << " | " << fixed(c.mean_weight) << " |\n";
+  }
+  return s.str();
+}
+
+std::string uncertainty_calibration_csv(const LocalizationReproduction& r) {
+  std::ostringstream s;
+  const auto num = [](double v) { return fixed(v, 4); };
+  s << "object,method,cv,protocol,trials,x_1sd,x_2sd,y_1sd,y_2sd,angle_1sd,angle_2sd,position_1sd,position_2sd,"
+       "mean_sd_x_cm,mean_sd_y_cm,mean_sd_angle_deg,mean_weight\n";
+  for (const auto& l : calibration_lines(r)) {
+    const auto& c = *l.c;
+    const int n = c.trials;
+    s << l.object << "," << l.method << "," << l.cv << "," << l.protocol << "," << n << "," << num(fraction(c.x_1sd, n))
+      << "," << num(fraction(c.x_2sd, n)) << "," << num(fraction(c.y_1sd, n)) << "," << num(fraction(c.y_2sd, n)) << ","
+      << num(fraction(c.angle_1sd, n)) << "," << num(fraction(c.angle_2sd, n)) << "," << num(fraction(c.position_1sd, n))
+      << "," << num(fraction(c.position_2sd, n)) << "," << num(c.mean_sd_x_cm) << "," << num(c.mean_sd_y_cm) << ","
+      << num(c.mean_sd_angle_deg) << "," << num(c.mean_weight) << "\n";
   }
   return s.str();
 }
@@ -449,6 +547,11 @@ std::string localization_reproduction_command(const LocalizationReproductionOpti
   if (o.group_size != d.group_size) c += " --group-size " + std::to_string(o.group_size);
   if (o.grip_force_n != d.grip_force_n) c += " --force " + fixed(o.grip_force_n, 1);
   if (!o.setup.params.voting.prior.from_training) c += " --angle-prior any";
+  if (o.frames_per_grasp != d.frames_per_grasp) c += " --frames " + std::to_string(o.frames_per_grasp);
+  if (o.regrasp_cm) {
+    c += " --regrasp-cm " + fixed(*o.regrasp_cm, 1);
+    if (o.regrasp_objects != d.regrasp_objects) c += " --regrasp-objects " + join(o.regrasp_objects, [](const std::string& n) { return n; });
+  }
   return c;
 }
 
@@ -466,6 +569,14 @@ std::vector<std::filesystem::path> write_localization_reproduction(const Localiz
   put(dir / "table_4_1.csv", localization_table_csv(r, CrossValidation::kLeaveOneOut));
   put(dir / "table_4_2.md", localization_table_markdown(r, CrossValidation::kLeaveGroupOut));
   put(dir / "table_4_2.csv", localization_table_csv(r, CrossValidation::kLeaveGroupOut));
+  if (has_new_evidence(r.options)) {
+    put(dir / "table_4_1_evidence.md", localization_table_markdown(r, CrossValidation::kLeaveOneOut, true));
+    put(dir / "table_4_1_evidence.csv", localization_table_csv(r, CrossValidation::kLeaveOneOut, true));
+    put(dir / "table_4_2_evidence.md", localization_table_markdown(r, CrossValidation::kLeaveGroupOut, true));
+    put(dir / "table_4_2_evidence.csv", localization_table_csv(r, CrossValidation::kLeaveGroupOut, true));
+  }
+  put(dir / "uncertainty_calibration.md", uncertainty_calibration_markdown(r));
+  put(dir / "uncertainty_calibration.csv", uncertainty_calibration_csv(r));
   const auto fig = dir / "fig_2_3_aligned_clouds.png";
   write_aligned_cloud_figure(r, fig);
   written.push_back(fig);

@@ -36,6 +36,19 @@ struct LocalizationReproductionOptions {
   std::uint64_t seed = 1;            // grasp poses, simulation noise, l10o groups, PHOR draws
   // Features and method parameters (the library defaults); `method` and `seed` are set per row.
   LocalizationSetup setup{};
+  // New evidence beside the thesis's protocol (the Tables 4.1 / 4.2 above stay single-frame):
+  // frames recorded per grasp at rest, and a re-grasp `regrasp_cm` further along the handle for
+  // the objects in `regrasp_objects` (grasp_collection.hpp). When either is set, every
+  // evaluation runs a second time with `evidence_setup` (frames fused, exploration used).
+  int frames_per_grasp = 1;
+  std::optional<double> regrasp_cm;
+  std::vector<std::string> regrasp_objects{"hammer"};
+  LocalizationSetup evidence_setup = [] {
+    LocalizationSetup s;
+    s.frames = io::FrameChoice::kFuse;
+    s.explore = true;
+    return s;
+  }();
   int threads = 0;                   // workers over objects and methods; 0: hardware threads
   // Progress lines (called from one thread at a time, possibly not the caller's).
   std::function<void(const std::string&)> progress{};
@@ -49,7 +62,12 @@ struct LocalizationReproductionObject {
   std::string object;
   io::GraspDataset data;
   std::vector<LocalizationEvaluation> loo, l10o;  // one per method, in options.methods order
+  // With new evidence (has_new_evidence): the same with options.evidence_setup; else empty.
+  std::vector<LocalizationEvaluation> loo_evidence, l10o_evidence;
 };
+
+// Whether options ask for more than the thesis's single frame per grasp.
+bool has_new_evidence(const LocalizationReproductionOptions& options);
 
 struct LocalizationReproduction {
   LocalizationReproductionOptions options;       // as given (progress dropped)
@@ -72,8 +90,16 @@ std::optional<ThesisLocalizationFigure> thesis_localization_figure(const std::st
 // and angle error, each as "ours (thesis)". Markdown with a caption and notes (failed grasps, what
 // is compared), and CSV with one line per object, method and the average
 // (object,method,cv,position_cm,angle_deg,failed,trials,thesis_position_cm,thesis_angle_deg).
-std::string localization_table_markdown(const LocalizationReproduction& r, CrossValidation cv);
-std::string localization_table_csv(const LocalizationReproduction& r, CrossValidation cv);
+// `evidence`: the tables of the new-evidence protocol (needs has_new_evidence).
+std::string localization_table_markdown(const LocalizationReproduction& r, CrossValidation cv, bool evidence = false);
+std::string localization_table_csv(const LocalizationReproduction& r, CrossValidation cv, bool evidence = false);
+
+// Calibration of the reported uncertainty (UncertaintyCalibration) per object, method, scheme
+// and protocol: Markdown with the Gaussian's rates beside it, and CSV
+// (object,method,cv,protocol,trials,x_1sd,x_2sd,y_1sd,y_2sd,angle_1sd,angle_2sd,position_1sd,position_2sd,
+//  mean_sd_x_cm,mean_sd_y_cm,mean_sd_angle_deg,mean_weight), fractions in [0, 1].
+std::string uncertainty_calibration_markdown(const LocalizationReproduction& r);
+std::string uncertainty_calibration_csv(const LocalizationReproduction& r);
 
 // The command that computes `options`'s tables alone: `tactus-headless reproduce localization
 // --seed S` plus every option that differs from the defaults (`reproduce all` runs this same
@@ -81,7 +107,8 @@ std::string localization_table_csv(const LocalizationReproduction& r, CrossValid
 std::string localization_reproduction_command(const LocalizationReproductionOptions& options);
 
 // Writes into `dir` (created if needed; every file atomically): table_4_1.md, table_4_1.csv,
-// table_4_2.md, table_4_2.csv, fig_2_3_aligned_clouds.png (model cloud and a held-out grasp's
+// table_4_2.md, table_4_2.csv, uncertainty_calibration.md, uncertainty_calibration.csv, with new
+// evidence also table_4_1_evidence.md/.csv and table_4_2_evidence.md/.csv, fig_2_3_aligned_clouds.png (model cloud and a held-out grasp's
 // observations aligned by ICP, after the thesis's Fig. 2.3), and grasps_NAME.jsonl per object.
 // Returns the paths written, in that order.
 std::vector<std::filesystem::path> write_localization_reproduction(const LocalizationReproduction& r,

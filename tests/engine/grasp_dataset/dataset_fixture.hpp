@@ -29,7 +29,7 @@ inline io::GraspDataset synthetic_dataset(const std::string& tool_name, int coun
     io::GraspRecord g;
     g.index = i;
     g.true_pose = tasks::in_hand_from_pose(pose);
-    g.frames.push_back({0.5, localization::synthetic_image(tool, pose, d.layout, noise, rng)});
+    g.frames.push_back({0.5, localization::synthetic_image(tool, pose, d.layout, noise, rng), std::nullopt, std::nullopt});
     d.grasps.push_back(std::move(g));
   }
   return d;

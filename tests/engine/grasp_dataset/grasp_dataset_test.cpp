@@ -51,7 +51,7 @@ TEST(GraspDataset, RoundTripKeepsEveryValue) {
   d.info = {{"settle_s", 0.5}};
   d.grasps[1].true_pose.reset();  // grasps without ground truth are allowed
   d.grasps[2].info = {{"opening_m", 0.031}, {"contact_count", 12}};
-  d.grasps[2].frames.push_back({0.52, d.grasps[2].frames[0].pressure});
+  d.grasps[2].frames.push_back({0.52, d.grasps[2].frames[0].pressure, std::nullopt, std::nullopt});
   d.grasps[2].frames[1].pressure.pressure_kpa *= 1.5;
   const std::string text = io::format_grasp_dataset(d);
   const io::GraspDataset r = io::parse_grasp_dataset(text, "mem");
@@ -199,7 +199,7 @@ TEST(GraspDataset, WritesAtomicallyAndRefusesInvalidData) {
 TEST(GraspDataset, MeanFrameAveragesAllFrames) {
   io::GraspDataset d = synthetic_dataset("tape", 1, 1);
   auto& g = d.grasps[0];
-  g.frames.push_back({1.0, g.frames[0].pressure});
+  g.frames.push_back({1.0, g.frames[0].pressure, std::nullopt, std::nullopt});
   g.frames[1].pressure.pressure_kpa *= 3.0;
   const TactileImage last = io::grasp_image(g, io::FrameChoice::kLast);
   const TactileImage mean = io::grasp_image(g, io::FrameChoice::kMean);

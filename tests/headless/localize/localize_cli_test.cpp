@@ -362,5 +362,41 @@ TEST(ReproduceLocalizationCli, BadArgumentsExitWith2BeforeAnySimulation) {
   }
 }
 
+TEST(LocalizeCli, EveryModeCarriesItsWeightAndCovarianceInCentimetresAndDegrees) {
+  Scratch s;
+  ASSERT_EQ(s.run("localize synth --tool tapered-handle --count 12 --seed 4 --out data.jsonl").status, 0);
+  ASSERT_EQ(s.run("localize fit --data data.jsonl --method voting --out model.json").status, 0);
+  const CliRun inf = s.run("localize infer --model model.json --data data.jsonl --modes 2 --json");
+  ASSERT_EQ(inf.status, 0) << inf.err;
+  for (const auto& e : Json::parse(inf.out)["estimates"]) {
+    ASSERT_GE(e["modes"].size(), 1u);
+    double weights = 0.0;
+    for (const auto& m : e["modes"]) {
+      for (const char* k : {"x_cm", "y_cm", "angle_deg", "weight", "cov"}) EXPECT_TRUE(m.contains(k)) << k;
+      ASSERT_EQ(m["cov"].size(), 3u);
+      for (int r = 0; r < 3; ++r) {
+        ASSERT_EQ(m["cov"][r].size(), 3u);
+        EXPECT_GT(m["cov"][r][r].get<double>(), 0.0);
+        for (int c = 0; c < 3; ++c) EXPECT_DOUBLE_EQ(m["cov"][r][c].get<double>(), m["cov"][c][r].get<double>());
+      }
+      // A standard error of votes over cell positions: well below the 2 cm / 20 degree kernel.
+      EXPECT_LT(m["cov"][0][0].get<double>(), 4.0);
+      weights += m["weight"].get<double>();
+    }
+    EXPECT_GT(weights, 0.0);
+    EXPECT_LE(weights, 1.0 + 1e-12);
+  }
+  // Cross-validation reports how often the spread covered the error.
+  const CliRun cv = s.run("localize --data data.jsonl --method voting --cv loo --frames fuse --json");
+  ASSERT_EQ(cv.status, 0) << cv.err;
+  const Json c = Json::parse(cv.out)["calibration"];
+  EXPECT_EQ(c["trials"], 12);
+  EXPECT_GE(c["position_within_2sd"].get<double>(), c["position_within_1sd"].get<double>());
+  EXPECT_EQ(Json::parse(cv.out)["setup"]["frames"], "fuse");
+  const CliRun bad = s.run("localize --data data.jsonl --method voting --cv loo --frames first");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("last|mean|fuse"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace tactus
