@@ -140,5 +140,25 @@ TEST(LocalizationEval, TableRowRunsBothSchemesAndIsDeterministic) {
   EXPECT_GT(a.loo_position_cm, 0.0);
 }
 
+TEST(LocalizationEval, VotingSpreadCoversHeldOutErrorsAtAboutItsStatedRate) {
+  // Leave-one-out on 40 noisy synthetic grasps of the tapered handle: how often the held-out
+  // error lies within 1 and 2 reported standard deviations, pooled over x, y and angle. A
+  // Gaussian gives 68 % and 95 %; a zero spread would give about 0 %, a spread far too wide
+  // 100 % at one sigma already.
+  const io::GraspDataset d = synthetic_dataset("tapered-handle", 40, 4, {0.5, 0.05});
+  tasks::LocalizationSetup setup;
+  const auto ev = tasks::evaluate_localization(d, setup, tasks::CrossValidation::kLeaveOneOut);
+  const auto& c = ev.calibration;
+  ASSERT_EQ(c.trials, 40);
+  const double one = (c.x_1sd + c.y_1sd + c.angle_1sd) / (3.0 * c.trials);
+  const double two = (c.x_2sd + c.y_2sd + c.angle_2sd) / (3.0 * c.trials);
+  EXPECT_GT(one, 0.45);
+  EXPECT_LT(one, 0.85);
+  EXPECT_GT(two, 0.80);
+  EXPECT_GE(c.position_2sd, c.position_1sd);
+  EXPECT_GT(c.mean_weight, 0.0);
+  EXPECT_LE(c.mean_weight, 1.0);
+}
+
 }  // namespace
 }  // namespace tactus
