@@ -64,7 +64,7 @@ TEST(LocalizationController, AGraspShowsTheEllipseAndAngleSpreadOfItsModes) {
   });
   L.poll();
   ASSERT_TRUE(L.has_model()) << L.error();
-  ASSERT_TRUE(L.grasp_at({-12.0, 0.0, 0.0}));  // the hammer's handle across the pads along hand x
+  ASSERT_TRUE(L.grasp_at({12.0, 0.0, 0.0}));  // the middle of the hammer's handle (12 cm from its frame) at the pad centre
   wait_until([&] {
     L.poll();
     return !L.grasping();
