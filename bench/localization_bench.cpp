@@ -146,8 +146,25 @@ void BM_VotingFusedFramesAndRegraspHammer(benchmark::State& state) {
   state.counters["model_entries"] = static_cast<double>(std::get<VotingModel>(h.model).size());
 }
 
+// The same grasps with each stage's frames averaged first (`--frames mean --explore`): one image
+// at rest and one of the re-grasp vote.
+void BM_VotingMeanFrameAndRegraspHammer(benchmark::State& state) {
+  const FusedHammerCase& h = fused_hammer();
+  tasks::LocalizationSetup setup = h.setup;
+  setup.frames = io::FrameChoice::kMean;
+  std::size_t parts = 0;
+  for (auto _ : state) {
+    const auto observed = tasks::grasp_observed_parts(h.held_out, setup);
+    PoseEstimate e = infer_pose(h.model, observed, 7);
+    parts = observed.size();
+    benchmark::DoNotOptimize(e);
+  }
+  state.counters["images"] = static_cast<double>(parts);
+}
+
 BENCHMARK(BM_VotingInferOneGrasp)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingFusedFramesAndRegraspHammer)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VotingMeanFrameAndRegraspHammer)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingInferOneHammerGrasp)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingFeaturesAndInfer)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingFit39)->Unit(benchmark::kMillisecond);

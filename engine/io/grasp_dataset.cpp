@@ -91,21 +91,23 @@ std::vector<GraspStage> grasp_stages(const GraspRecord& grasp) {
   if (grasp.frames.empty()) throw InputError("grasp " + std::to_string(grasp.index) + " has no tactile frame");
   std::vector<GraspStage> stages(1);
   stages[0].true_pose = grasp.true_pose;
-  std::optional<scene::InHandPose> run_hand, run_truth;
+  std::optional<scene::InHandPose> run_hand;
   for (std::size_t f = 0; f < grasp.frames.size(); ++f) {
     const GraspFrame& fr = grasp.frames[f];
     if (!fr.hand_pose) {
       stages[0].frames.push_back(static_cast<int>(f));
       continue;
     }
-    if (stages.size() == 1 || !same_pose(run_hand, fr.hand_pose) || !same_pose(run_truth, fr.true_pose)) {
+    // One stage per commanded hand pose: the object's measured pose drifts by micrometres from
+    // frame to frame while it rests, which must not split the stage.
+    if (stages.size() == 1 || !same_pose(run_hand, fr.hand_pose)) {
       GraspStage s;
       s.hand_pose = *fr.hand_pose;
-      s.true_pose = fr.true_pose ? fr.true_pose : grasp.true_pose;
       stages.push_back(s);
       run_hand = fr.hand_pose;
-      run_truth = fr.true_pose;
     }
+    // The stage's true pose: its last frame's (the most settled).
+    stages.back().true_pose = fr.true_pose ? fr.true_pose : grasp.true_pose;
     stages.back().frames.push_back(static_cast<int>(f));
   }
   return stages;

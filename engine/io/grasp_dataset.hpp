@@ -77,10 +77,11 @@ FrameChoice frame_choice_from_name(const std::string& name);  // throws InputErr
 TactileImage grasp_image(const GraspRecord& grasp, FrameChoice choice);
 
 // Consecutive frames of one hand plane: frames without a hand_pose form the first stage, and
-// each run of exploratory frames with one hand_pose and true_pose forms a further stage.
+// each run of exploratory frames with one hand_pose forms a further stage (its true pose: that of
+// its last frame).
 struct GraspStage {
   scene::InHandPose hand_pose;                 // in the first frame's hand plane; zero for the first stage
-  std::optional<scene::InHandPose> true_pose;  // the object's pose in this stage's hand plane
+  std::optional<scene::InHandPose> true_pose;  // the object's pose in this stage's hand plane (last frame's)
   std::vector<int> frames;                     // indices into GraspRecord::frames
 };
 std::vector<GraspStage> grasp_stages(const GraspRecord& grasp);
