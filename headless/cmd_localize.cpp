@@ -29,7 +29,8 @@ const std::vector<std::string> kMethods = {"voting", "icp", "phor"};
 std::vector<OptionSpec> method_options() {
   return {
       {"--threshold-kpa", "T", "a cell is an observation above T kPa, 0 .. 1000 (default 2)"},
-      {"--frames", "last|mean", "image of a grasp: its last frame or the mean of its frames (default last)"},
+      {"--frames", "last|mean|fuse", "image of a grasp: its last frame, the mean of its frames, or fuse: every frame votes (models from the mean) (default last)"},
+      {"--explore", "", "also use the grasps' exploratory frames (a re-grasp further along the handle: `grasps --regrasp-cm`), tracked by the commanded hand motion"},
       {"--neighbors", "K", "voting: nearest appearances per patch, 1 .. 1000 (default 5)"},
       {"--bandwidth-cm", "H", "voting, phor: kernel bandwidth of positions, 0.01 .. 100 (default voting 2, phor 1)"},
       {"--bandwidth-deg", "A", "voting, phor: kernel bandwidth of angles, 0.1 .. 180 (default voting 20, phor 15)"},
@@ -90,7 +91,8 @@ tasks::LocalizationSetup setup_from(const Args& args, loc::Method method) {
   s.method = method;
   s.seed = args.seed();
   s.features.threshold_kpa = args.number_or("--threshold-kpa", 2.0, 0.0, 1000.0);
-  s.frames = io::frame_choice_from_name(args.choice_or("--frames", {"last", "mean"}, "last"));
+  s.frames = io::frame_choice_from_name(args.choice_or("--frames", {"last", "mean", "fuse"}, "last"));
+  s.explore = args.has("--explore");
   auto& v = s.params.voting;
   v.bandwidth = {0.02, deg_to_rad(20.0)};
   v.neighbors = static_cast<int>(args.integer_or("--neighbors", 5, 1, 1000));
@@ -212,6 +214,7 @@ Command infer_command() {
       "true poses, errors are printed too (angle modulo the model's object symmetry).",
       {{"--model", "MODEL", "model file from `localize fit`"},
        {"--data", "FILE", "grasp dataset (true poses optional)"},
+       {"--explore", "", "also use the grasps' exploratory frames (re-grasp), mapped by their commanded hand motion"},
        kModesOption,
        {"--seed", "N", "seed of PHOR's sampling (default 0)"},
        kJsonOption}};
@@ -225,7 +228,7 @@ Command infer_command() {
               throw InputError(path + ": the grasps are of '" + data.object + "' but " + model_path +
                                " was fit on '" + file.object + "'");
             }
-            const Json out = report::infer_localization(model_path, file, path, data, max_modes, args.seed());
+            const Json out = report::infer_localization(model_path, file, path, data, max_modes, args.seed(), args.has("--explore"));
             print_result(out, args.has("--json"));
             return 0;
           }};
@@ -274,7 +277,7 @@ Command synth_command() {
               io::GraspRecord g;
               g.index = i;
               g.true_pose = tasks::in_hand_from_pose(pose);
-              g.frames.push_back({0.0, loc::synthetic_image(tool, pose, d.layout, noise, rng)});
+              g.frames.push_back({0.0, loc::synthetic_image(tool, pose, d.layout, noise, rng), std::nullopt, std::nullopt});
               d.grasps.push_back(std::move(g));
             }
             io::write_grasp_dataset(out_path, d);

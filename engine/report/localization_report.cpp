@@ -23,11 +23,37 @@ Json params_json(const tasks::LocalizationSetup& s) {
   return Json::object();
 }
 
+// A mode's covariance in the files' units: rows and columns x_cm, y_cm, angle_deg.
+Json covariance_cm_deg(const Eigen::Matrix3d& cov_si) {
+  const Eigen::Vector3d scale(kCmPerM, kCmPerM, rad_to_deg(1.0));
+  Json rows = Json::array();
+  for (int r = 0; r < 3; ++r) {
+    Json row = Json::array();
+    for (int c = 0; c < 3; ++c) row.push_back(cov_si(r, c) * scale(r) * scale(c));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+// Fractions of the trials whose error lies inside the best mode's 1- and 2-sigma regions.
+Json calibration_json(const tasks::UncertaintyCalibration& c) {
+  auto frac = [&](int k) { return c.trials > 0 ? static_cast<double>(k) / c.trials : 0.0; };
+  return {{"trials", c.trials},
+          {"x_within_1sd", frac(c.x_1sd)}, {"x_within_2sd", frac(c.x_2sd)},
+          {"y_within_1sd", frac(c.y_1sd)}, {"y_within_2sd", frac(c.y_2sd)},
+          {"angle_within_1sd", frac(c.angle_1sd)}, {"angle_within_2sd", frac(c.angle_2sd)},
+          {"position_within_1sd", frac(c.position_1sd)}, {"position_within_2sd", frac(c.position_2sd)},
+          {"gaussian", {{"per_axis_1sd", 0.6827}, {"per_axis_2sd", 0.9545}, {"position_2d_1sd", 0.3935}, {"position_2d_2sd", 0.8647}}},
+          {"mean_sd_x_cm", c.mean_sd_x_cm}, {"mean_sd_y_cm", c.mean_sd_y_cm}, {"mean_sd_angle_deg", c.mean_sd_angle_deg},
+          {"mean_weight", c.mean_weight}};
+}
+
 }  // namespace
 
 Json localization_setup_json(const tasks::LocalizationSetup& s) {
   return {{"threshold_kpa", s.features.threshold_kpa},
           {"frames", io::frame_choice_name(s.frames)},
+          {"explore", s.explore},
           {"seed", s.seed},
           {"params", params_json(s)}};
 }
@@ -44,6 +70,8 @@ Json estimate_json(const loc::PoseEstimate& e, int max_modes) {
   Json modes = Json::array();
   for (std::size_t m = 0; m < e.modes.size() && static_cast<int>(m) < max_modes; ++m) {
     Json j = pose_cm_deg_json(e.modes[m].pose);
+    j["weight"] = e.modes[m].weight;
+    j["cov"] = covariance_cm_deg(e.modes[m].covariance);
     j[e.score_name] = e.modes[m].score;
     j["support"] = e.modes[m].support;
     modes.push_back(std::move(j));
@@ -68,6 +96,7 @@ Json localization_evaluation_json(const std::string& data_path, const io::GraspD
   out["mean_position_error_cm"] = ev.mean_position_error_cm;
   out["mean_angle_error_deg"] = ev.mean_angle_error_deg;
   out["failed"] = ev.failed;
+  out["calibration"] = calibration_json(ev.calibration);
   out["setup"] = localization_setup_json(setup);
   Json trials = Json::array();
   for (const auto& t : ev.trials) {
@@ -122,10 +151,11 @@ Json fit_localization_model(const std::string& data_path, const io::GraspDataset
 
 Json infer_localization(const std::string& model_path, const io::LocalizationModelFile& file,
                         const std::string& data_path, const io::GraspDataset& data, int max_modes,
-                        std::uint64_t seed) {
+                        std::uint64_t seed, bool explore) {
   tasks::LocalizationSetup setup;
   setup.features = file.features;
   setup.frames = file.frames;
+  setup.explore = explore;
   const Rng seeds(seed);
   const double symmetry = deg_to_rad(file.symmetry_deg);
   Json estimates = Json::array();
@@ -133,8 +163,7 @@ Json infer_localization(const std::string& model_path, const io::LocalizationMod
   int with_truth = 0, failed = 0;
   for (std::size_t k = 0; k < data.grasps.size(); ++k) {
     const auto& g = data.grasps[k];
-    const auto est = loc::infer_pose(file.model, {{tasks::grasp_observations(g, setup), Se2::identity()}},
-                                     seeds.split(k).next_u64());
+    const auto est = loc::infer_pose(file.model, tasks::grasp_observed_parts(g, setup), seeds.split(k).next_u64());
     if (!est.valid) ++failed;
     Json j;
     j["index"] = g.index;

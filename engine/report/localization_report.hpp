@@ -12,7 +12,7 @@
 
 namespace tactus::report {
 
-// {threshold_kpa, frames, seed, params} of a setup (params: the method's own).
+// {threshold_kpa, frames, explore, seed, params} of a setup (params: the method's own).
 nlohmann::ordered_json localization_setup_json(const tasks::LocalizationSetup& s);
 // {x_cm, y_cm, angle_deg} of a pose in the hand plane.
 nlohmann::ordered_json pose_cm_deg_json(const Se2& p);
@@ -31,9 +31,10 @@ nlohmann::ordered_json fit_localization_model(const std::string& data_path, cons
                                               const tasks::LocalizationSetup& setup, const std::string& out_path);
 
 // `localize infer`: localizes every grasp of `data` on its own with a saved model (PHOR's draws
-// from `seed`) and returns what the command prints.
+// from `seed`; with `explore`, also from the grasps' exploratory frames) and returns what the
+// command prints.
 nlohmann::ordered_json infer_localization(const std::string& model_path, const io::LocalizationModelFile& file,
                                           const std::string& data_path, const io::GraspDataset& data, int max_modes,
-                                          std::uint64_t seed);
+                                          std::uint64_t seed, bool explore = false);
 
 }  // namespace tactus::report
