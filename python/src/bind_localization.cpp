@@ -37,6 +37,7 @@ std::string choice(const std::string& where, const std::string& name, const std:
 struct MethodOptions {
   double threshold_kpa = 2.0;
   std::string frames = "last";
+  bool explore = false;
   std::optional<int> neighbors;
   std::optional<double> bandwidth_cm, bandwidth_deg;
   std::optional<std::string> relative_pose;
@@ -56,6 +57,7 @@ MethodOptions options_from(const py::kwargs& kw, const std::string& where) {
     try {
     if (k == "threshold_kpa") o.threshold_kpa = value.cast<double>();
     else if (k == "frames") o.frames = value.cast<std::string>();
+    else if (k == "explore") o.explore = value.cast<bool>();
     else if (k == "neighbors") o.neighbors = value.cast<int>();
     else if (k == "bandwidth_cm") o.bandwidth_cm = value.cast<double>();
     else if (k == "bandwidth_deg") o.bandwidth_deg = value.cast<double>();
@@ -73,7 +75,7 @@ MethodOptions options_from(const py::kwargs& kw, const std::string& where) {
     else if (k == "particles") o.particles = value.cast<int>();
     else {
       throw py::type_error(where + ": unknown option '" + k +
-                           "' (allowed: threshold_kpa, frames, neighbors, bandwidth_cm, bandwidth_deg, relative_pose, "
+                           "' (allowed: threshold_kpa, frames, explore, neighbors, bandwidth_cm, bandwidth_deg, relative_pose, "
                            "grid_rotations, mean_shift_starts, angle_prior, angle_margin_deg, angle_gap_deg, icp_init, "
                            "icp_starts, icp_weight, icp_iterations, codebook, particles)");
     }
@@ -109,7 +111,8 @@ tasks::LocalizationSetup setup_from(const MethodOptions& o, loc::Method method, 
   s.method = method;
   s.seed = seed;
   s.features.threshold_kpa = checked_number(where, "threshold_kpa", o.threshold_kpa, 0.0, 1000.0);
-  s.frames = io::frame_choice_from_name(choice(where, "frames", o.frames, {"last", "mean"}));
+  s.frames = io::frame_choice_from_name(choice(where, "frames", o.frames, {"last", "mean", "fuse"}));
+  s.explore = o.explore;
   auto& v = s.params.voting;
   v.neighbors = static_cast<int>(checked_integer(where, "neighbors", o.neighbors.value_or(5), 1, 1000));
   v.use_patch_orientation = choice(where, "relative_pose", o.relative_pose.value_or("patch"), {"patch", "hand"}) == "patch";
@@ -204,7 +207,7 @@ void bind_localization(py::module_& m) {
       "returns what it prints with --json. Method options as for cross_validate.");
   l.def(
       "infer",
-      [](const std::string& model, const std::string& data, int modes, long long seed) {
+      [](const std::string& model, const std::string& data, int modes, long long seed, bool explore) {
         const std::string where = "tactus.localization.infer";
         const int max_modes = static_cast<int>(checked_integer(where, "modes", modes, 0, 1000));
         const std::uint64_t s = seed_arg(where, seed);
@@ -216,12 +219,13 @@ void bind_localization(py::module_& m) {
           if (d.object != file.object) {
             throw InputError(data + ": the grasps are of '" + d.object + "' but " + model + " was fit on '" + file.object + "'");
           }
-          j = report::infer_localization(model, file, data, d, max_modes, s);
+          j = report::infer_localization(model, file, data, d, max_modes, s, explore);
         }
         return to_python(j);
       },
-      py::arg("model"), py::arg("data"), py::arg("modes") = 3, py::arg("seed") = 0,
-      "Localizes every grasp of a dataset file with a saved model, as `localize infer`; returns what it prints.");
+      py::arg("model"), py::arg("data"), py::arg("modes") = 3, py::arg("seed") = 0, py::arg("explore") = false,
+      "Localizes every grasp of a dataset file with a saved model, as `localize infer` (explore: as --explore);\n"
+      "returns what it prints.");
 }
 
 }  // namespace tactus::python

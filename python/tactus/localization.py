@@ -18,8 +18,9 @@ __all__ = ["cross_validate", "fit", "infer"]
 def cross_validate(data, method, cv="loo", group_size=None, modes=3, seed=0, **options):
     """Cross-validates `method` (voting, icp, phor) on the grasp dataset file `data` as
     `tactus-headless localize --data DATA --method METHOD --cv loo|l10o` and returns the dict it prints
-    with --json. `options` are the CLI's method options with underscores (threshold_kpa, frames,
-    neighbors, bandwidth_cm, bandwidth_deg, relative_pose, grid_rotations, mean_shift_starts,
+    with --json (each estimate's `modes` carry `weight` and `cov`, the 3 x 3 covariance in cm, cm,
+    deg; `calibration` the coverage of the held-out errors). `options` are the CLI's method options
+    with underscores (threshold_kpa, frames (last, mean, fuse), explore, neighbors, bandwidth_cm, bandwidth_deg, relative_pose, grid_rotations, mean_shift_starts,
     angle_prior, angle_margin_deg, angle_gap_deg, icp_init, icp_starts, icp_weight, icp_iterations,
     codebook, particles), with its defaults and ranges. Runs without the GIL."""
     return _loc.cross_validate(os.fspath(data), method, cv, group_size, modes, seed, **options)
@@ -31,6 +32,7 @@ def fit(data, method, out, seed=0, **options):
     return _loc.fit(os.fspath(data), method, os.fspath(out), seed, **options)
 
 
-def infer(model, data, modes=3, seed=0):
-    """Localizes every grasp of `data` on its own with the saved `model` (`localize infer`)."""
-    return _loc.infer(os.fspath(model), os.fspath(data), modes, seed)
+def infer(model, data, modes=3, seed=0, explore=False):
+    """Localizes every grasp of `data` on its own with the saved `model` (`localize infer`; explore:
+    also the grasps' exploratory re-grasp frames, as `--explore`)."""
+    return _loc.infer(os.fspath(model), os.fspath(data), modes, seed, explore)

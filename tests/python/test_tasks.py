@@ -134,6 +134,12 @@ def test_localization_equals_cli(tmp_path):
     py = tactus.localization.cross_validate(str(data), "voting", cv="loo", bandwidth_cm=1.5)
     assert py == cli
     assert py["mean_position_error_cm"] < 3.0  # it localizes (synthetic images, no physics)
+    best = py["per_trial"][0]["modes"][0]  # the uncertainty of issue 20 reaches Python as the CLI prints it
+    cov = np.array(best["cov"])
+    assert cov.shape == (3, 3) and np.allclose(cov, cov.T) and np.all(np.diag(cov) > 0)
+    assert 0.0 < best["weight"] <= 1.0
+    cli_fused = cli_json("localize", "--data", data, "--method", "voting", "--cv", "l10o", "--frames", "fuse")
+    assert tactus.localization.cross_validate(str(data), "voting", cv="l10o", frames="fuse") == cli_fused
 
     cli_fit = cli_json("localize", "fit", "--data", data, "--method", "icp", "--out", tmp_path / "cli_model.json")
     py_fit = tactus.localization.fit(str(data), "icp", str(tmp_path / "py_model.json"))
