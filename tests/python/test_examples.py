@@ -56,10 +56,13 @@ def test_recording_heatmaps_example_reads_a_cli_recording(tmp_path):
     out = tmp_path / "heat.png"
     summary = load("recording_heatmaps").main([str(recording), "--out", str(out)])
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    lines = recording.read_text().splitlines()
-    assert summary["frames"] == len(lines) - 1 and summary["pads"] == 2
+    lines = [json.loads(line) for line in recording.read_text().splitlines()]
+    # Header, frames, and the closing line of a complete recording (docs/recordings.md).
+    assert "end" in lines[-1] and lines[-1]["end"]["frames"] == len(lines) - 2
+    frames = lines[1:-1]
+    assert summary["frames"] == len(frames) and summary["pads"] == 2
     # The strongest frame is the one with the largest summed pressure, found here independently.
-    sums = [np.sum(json.loads(line)["pressure_kpa"]) for line in lines[1:]]
+    sums = [np.sum(frame["pressure_kpa"]) for frame in frames]
     assert summary["strongest_frame"] == int(np.argmax(sums))
     assert summary["max_pressure_kpa"] > 1.8  # above the detection threshold: the blade touched
 
