@@ -12,6 +12,7 @@
 
 #include "algorithms/common/error.hpp"
 #include "child_process.hpp"
+#include "temp_files.hpp"
 #include "engine/io/atomic_file.hpp"
 
 namespace tactus {
@@ -19,17 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("tactus-atomic-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return testing::fresh_test_dir("tactus-atomic-", name); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using testing::slurp;
 
 // Version v of a large file that says what it should be: "version V bytes N\n", N bytes of a
 // pattern of V, "end V\n". Versions differ in size, so a mix of two is always detectable.

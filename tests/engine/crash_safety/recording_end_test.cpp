@@ -13,6 +13,7 @@
 #include <string>
 
 #include "algorithms/common/error.hpp"
+#include "temp_files.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/recording.hpp"
 
@@ -21,17 +22,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("tactus-end-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return testing::fresh_test_dir("tactus-end-", name); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using testing::slurp;
 
 io::RecordingHeader small_header() {
   io::RecordingHeader h;

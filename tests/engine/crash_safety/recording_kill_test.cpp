@@ -15,6 +15,7 @@
 
 #include "algorithms/common/error.hpp"
 #include "child_process.hpp"
+#include "temp_files.hpp"
 #include "engine/io/atomic_file.hpp"
 #include "engine/io/recording.hpp"
 
@@ -23,19 +24,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("tactus-crash-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return testing::fresh_test_dir("tactus-crash-", name); }
 
 long count_lines(const std::string& text) { return static_cast<long>(std::count(text.begin(), text.end(), '\n')); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using testing::slurp;
 
 // Complete frame lines of a recording on disk (lines after the header that end with '\n').
 long complete_frames(const fs::path& p) {
