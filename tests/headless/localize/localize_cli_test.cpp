@@ -368,7 +368,8 @@ TEST(LocalizeCli, EveryModeCarriesItsWeightAndCovarianceInCentimetresAndDegrees)
   ASSERT_EQ(s.run("localize fit --data data.jsonl --method voting --out model.json").status, 0);
   const CliRun inf = s.run("localize infer --model model.json --data data.jsonl --modes 2 --json");
   ASSERT_EQ(inf.status, 0) << inf.err;
-  for (const auto& e : Json::parse(inf.out)["estimates"]) {
+  const Json result = Json::parse(inf.out);  // kept: a range-for over a temporary's member dangles
+  for (const auto& e : result["estimates"]) {
     ASSERT_GE(e["modes"].size(), 1u);
     double weights = 0.0;
     for (const auto& m : e["modes"]) {
