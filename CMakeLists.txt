@@ -13,10 +13,27 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_program(CCACHE_PROGRAM ccache)
+# Precompiled headers for the third-party headers most files include (Eigen, nlohmann::json,
+# Bullet, GoogleTest, ImGui, pybind11): parsing them was 2 to 7 s of CPU in every file that
+# includes them (docs/hardening.md, "Build and suite time").
+option(TACTUS_PCH "Precompile the heavy third-party headers" ON)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # ccache caches files built with a precompiled header only with this sloppiness.
+  set(tactus_launcher ${CMAKE_COMMAND} -E env
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${tactus_launcher})
+  set(CMAKE_C_COMPILER_LAUNCHER ${tactus_launcher})
 endif()
+# tactus_pch(target header...): precompile these headers for the target's C++ files.
+function(tactus_pch target)
+  if(TACTUS_USE_PCH)
+    list(TRANSFORM ARGN PREPEND "<")
+    list(TRANSFORM ARGN APPEND ">")
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+set(TACTUS_PCH_STD string vector optional memory functional algorithm cmath filesystem stdexcept)
+set(TACTUS_PCH_ENGINE ${TACTUS_PCH_STD} Eigen/Core Eigen/Geometry nlohmann/json.hpp btBulletDynamicsCommon.h)
 
 # TACTUS_SANITIZE: empty, "address" (ASan + UBSan) or "thread" (TSan).
 # Test programs the ASan build leaves out (label no-asan there) to keep CI within its time limit;
@@ -29,6 +46,8 @@ set(TACTUS_ASAN_SKIP "tactus_tests_algorithms_localization;tactus_tests_algorith
 # be the ones the linker keeps, and the libraries would run them.
 set(TACTUS_SANITIZE_O0_REGEX "^(tactus_tests_cli_(bad_input|faults|foundation|localize|scraping)|fuzz_[a-z_]+)$"
     CACHE STRING "Targets compiled at -O0 in sanitizer builds (regular expression)")
+set(TACTUS_GTEST_EXCLUDE "" CACHE STRING
+    "Tests (GoogleTest filter patterns joined by ':') the one-process test programs leave out (the sanitizer stages set it)")
 set(TACTUS_SANITIZE "" CACHE STRING "Sanitizer build: '', 'address' or 'thread'")
 if(TACTUS_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -56,6 +75,12 @@ if(TACTUS_BUILD_FUZZ)
 endif()
 
 # ---------------------------------------------------------------- dependencies (Debian 12 packages)
+# Not in sanitizer or fuzz builds: clang refuses a precompiled header built at another -O level
+# (TACTUS_SANITIZE_O0_REGEX), and there code generation, not parsing, is the cost (docs/hardening.md).
+set(TACTUS_USE_PCH ${TACTUS_PCH})
+if(NOT TACTUS_SANITIZE STREQUAL "" OR TACTUS_BUILD_FUZZ)
+  set(TACTUS_USE_PCH OFF)
+endif()
 find_package(PkgConfig REQUIRED)
 # Double precision Bullet: millimetre foam penetrations and 1 kHz steps over long runs keep more
 # significant digits; see README "Physics".
@@ -102,6 +127,7 @@ tactus_glob(ALGORITHMS_SOURCES algorithms/*.cpp)
 add_library(tactus_algorithms STATIC ${ALGORITHMS_SOURCES})
 target_include_directories(tactus_algorithms PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tactus_algorithms PUBLIC Eigen3::Eigen tactus_opencv PRIVATE tactus_warnings)
+tactus_pch(tactus_algorithms ${TACTUS_PCH_STD} Eigen/Core Eigen/Geometry)
 
 # ---------------------------------------------------------------- engine/ (Bullet world, sensors, tasks, io)
 tactus_glob(ENGINE_SOURCES engine/*.cpp)
@@ -110,6 +136,18 @@ add_library(tactus_engine STATIC ${ENGINE_SOURCES})
 target_link_libraries(tactus_engine
   PUBLIC tactus_algorithms PkgConfig::BULLET nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE PkgConfig::TOMLPP tactus_warnings)
+tactus_pch(tactus_engine ${TACTUS_PCH_ENGINE})
+# Objects from meshes (docs/objects.md): Assimp reads OBJ and STL, Bullet's HACD decomposes them.
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)
+target_link_libraries(tactus_engine PRIVATE PkgConfig::ASSIMP ${HACD_LIBRARY})
+# URDF robots (engine/robot/urdf_loader.cpp) through Debian's liburdfdom-dev.
+# Libraries only: its headers sit in /usr/include, and the .pc's "-I.../../../include" spelling of
+# that path would put the system folder on the -I list, ahead of libstdc++'s own headers.
+pkg_check_modules(URDFDOM REQUIRED urdfdom)
+# TinyXML (urdfdom's own XML parser, in its public header) checks the joints form a tree first.
+pkg_check_modules(TINYXML REQUIRED tinyxml)
+target_link_libraries(tactus_engine PRIVATE ${URDFDOM_LINK_LIBRARIES} ${TINYXML_LINK_LIBRARIES})
 # The checkout's absolute path reaches one file only, so two checkouts share ccache's objects.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/engine/scene/assets.cpp PROPERTIES
   COMPILE_DEFINITIONS TACTUS_DEFAULT_ASSETS_DIR="${TACTUS_ASSETS_DIR}")
@@ -127,6 +165,7 @@ tactus_glob(HEADLESS_SOURCES headless/*.cpp)
 list(FILTER HEADLESS_SOURCES EXCLUDE REGEX "/headless/main\\.cpp$")
 add_library(tactus_cli STATIC ${HEADLESS_SOURCES})
 target_link_libraries(tactus_cli PUBLIC tactus_engine PRIVATE tactus_warnings)
+tactus_pch(tactus_cli ${TACTUS_PCH_ENGINE})
 if(TACTUS_BUILD_APP)
   target_link_libraries(tactus_cli PUBLIC tactus_render)
   target_compile_definitions(tactus_cli PUBLIC TACTUS_HAVE_RENDER=1)
@@ -142,6 +181,7 @@ if(TACTUS_BUILD_APP)
     add_library(tactus_app STATIC ${APP_SOURCES})
     target_link_libraries(tactus_app PUBLIC tactus_render tactus_cli PkgConfig::IMGUI PkgConfig::GLFW
                                      PRIVATE tactus_warnings)
+    tactus_pch(tactus_app ${TACTUS_PCH_ENGINE} imgui.h)
   else()
     add_library(tactus_app INTERFACE)
     target_link_libraries(tactus_app INTERFACE tactus_render tactus_cli PkgConfig::IMGUI PkgConfig::GLFW)
@@ -157,8 +197,20 @@ if(TACTUS_BUILD_TESTS)
   include(GoogleTest)
   # One test program per folder under tests/<layer>/ (tests/algorithms/dmp -> tactus_tests_algorithms_dmp),
   # plus one for the files directly in tests/<layer>/, so work on one topic never breaks another's build.
+  # One precompiled header for every test program (GoogleTest, Eigen, json), built once by a host
+  # program that links only third-party targets, so no test waits for another's libraries. Not
+  # Bullet: GCC refuses a header built with -DBT_USE_DOUBLE_PRECISION in the programs without it.
+  if(TACTUS_USE_PCH)
+    add_executable(tactus_test_pch ${CMAKE_SOURCE_DIR}/tests/pch_host.cpp)
+    target_link_libraries(tactus_test_pch PRIVATE GTest::gtest GTest::gtest_main Eigen3::Eigen
+                          nlohmann_json::nlohmann_json tactus_warnings)
+    tactus_pch(tactus_test_pch ${TACTUS_PCH_STD} Eigen/Core Eigen/Geometry nlohmann/json.hpp gtest/gtest.h)
+  endif()
   function(tactus_test_program name srcs)
     add_executable(${name} ${srcs})
+    if(TACTUS_USE_PCH)
+      target_precompile_headers(${name} REUSE_FROM tactus_test_pch)
+    endif()
     target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock tactus_warnings)
     target_compile_definitions(${name} PRIVATE
       TACTUS_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
@@ -190,11 +242,28 @@ if(TACTUS_BUILD_TESTS)
         set_property(GLOBAL APPEND PROPERTY TACTUS_TESTS_LABELLED_${l} ${name})
       endif()
     endforeach()
+    if("one-process" IN_LIST labels)
+      # All of the program's tests in one process: their suite fixture (demonstrations and a skill,
+      # 15 to 45 s) is built once instead of once per test (docs/hardening.md, "Build and suite time").
+      set(filter "")
+      if(TACTUS_GTEST_EXCLUDE)
+        set(filter "--gtest_filter=-${TACTUS_GTEST_EXCLUDE}")
+      endif()
+      add_test(NAME ${name} COMMAND ${name} ${filter})
+      set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 1800 COST 200)
+      return()
+    endif()
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
     # The labels are set by a script ctest reads after the discovered tests (a list given through
     # gtest_discover_tests' PROPERTIES loses all but its first element on the way).
     set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
-    file(WRITE ${label_script} "if(DEFINED ${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\")\nendif()\n")
+    # COST: a clean checkout has no timings of earlier runs, and ctest would start the slowest
+    # tests (numbered late) last, leaving one core idle at the end; `slow` ones start first.
+    set(cost 1)
+    if("slow" IN_LIST labels)
+      set(cost 100)
+    endif()
+    file(WRITE ${label_script} "if(DEFINED ${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\" COST ${cost})\nendif()\n")
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
   endfunction()
   function(tactus_test_suite name dir)

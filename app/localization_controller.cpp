@@ -21,7 +21,13 @@ localization::PoseEstimate localize_frame(const io::LocalizationModelFile& model
   setup.frames = model.frames;
   io::GraspRecord g;
   g.frames.push_back({0.0, pressure, std::nullopt, std::nullopt});
-  return loc::infer_pose(model.model, {{tasks::grasp_observations(g, setup), Se2::identity()}}, seed);
+  loc::PoseEstimate e = loc::infer_pose(model.model, {{tasks::grasp_observations(g, setup), Se2::identity()}}, seed);
+  // The model's calibrated spread, as `localize infer` reports it (a file without one: factor 1).
+  if (model.spread_scale) {
+    const io::SpreadScaleRecord& s = *model.spread_scale;
+    tasks::apply_spread_scale(e, tasks::SpreadScale{s.position, s.angle, s.trials, s.folds});
+  }
+  return e;
 }
 
 std::vector<ModeEllipse> mode_ellipses(const loc::PoseEstimate& e, int max_modes, double sigmas, int outline_points) {
@@ -110,6 +116,9 @@ bool LocalizationController::fit() {
     file->trained_on_file = "grasps collected in the studio";
     file->trained_on_grasps = static_cast<int>(grasps.size());
     file->model = loc::fit_model(s.method, grasps, setup.params, setup.seed);
+    p.set(0.95, "calibrating the spread");
+    const tasks::SpreadScale scale = tasks::model_spread_scale(*data, setup);
+    file->spread_scale = io::SpreadScaleRecord{scale.position, scale.angle, scale.trials, scale.folds};
     p.set(1.0, "done");
     return FitResult{data, file};
   });

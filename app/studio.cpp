@@ -30,9 +30,7 @@ Studio::Studio(const StudioOptions& options)
 
 double Studio::scale_max_kpa() const {
   if (!view_.auto_scale) return view_.tint_max_kpa;
-  const auto* f = monitor_.latest();
-  const double m = f != nullptr && f->pressure.pressure_kpa.size() > 0 ? f->pressure.pressure_kpa.maxCoeff() : 0.0;
-  return std::max(5.0, m);
+  return monitor_.auto_scale_kpa();  // the rule is documented in docs/sensors.md
 }
 
 render::RenderOptions Studio::render_options() const {

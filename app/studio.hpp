@@ -34,7 +34,7 @@ struct StudioOptions {
 struct ViewSettings {
   bool tint_pads = true;
   double tint_max_kpa = 20.0;  // heat maps and 3D tint share the scale
-  bool auto_scale = false;     // scale top = the largest pressure of the current frame (>= 5 kPa)
+  bool auto_scale = true;      // scale top: TactileMonitor::auto_scale_kpa (a normal grip fills it, any sensor)
   bool shadows = true;
   bool grid = true;
   bool show_help = false;

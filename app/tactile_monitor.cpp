@@ -48,6 +48,9 @@ void TactileMonitor::attach() {
   listener_ = sensor_->add_listener([this](const sensors::TactileFrame& f) { on_frame(f); });
   have_frame_ = false;
   first_kpa_.resize(0);
+  peak_kpa_.clear();
+  const auto& tp = sensor_->params();
+  scale_floor_kpa_ = std::max(2.0, tp.readout == sensors::ReadoutKind::kPiezo ? 2.0 * tp.electronics.threshold_kpa : 0.0);
   for (Series* s : {&opening_mm, &accel0_g, &accel1_g, &force_n, &true_force_n, &surface_contact_n}) s->clear();
 }
 
@@ -65,20 +68,38 @@ void TactileMonitor::update() {
 
 double TactileMonitor::cell_area_m2(int pad) const {
   if (!have_frame_ || !frame_.pressure.layout || pad >= frame_.pressure.layout->pad_count()) return 4e-4;
-  const PadLayout& pl = frame_.pressure.layout->pads[pad];
-  const double px = pl.cols > 1 ? std::abs(pl.cell_centers_m(0, 1) - pl.cell_centers_m(0, 0)) : 0.02;
-  const double py = pl.rows > 1 ? std::abs(pl.cell_centers_m(1, pl.cols) - pl.cell_centers_m(1, 0)) : 0.02;
-  return px * py;
+  return cell_size_m(frame_.pressure.layout->pads[pad]).prod();
+}
+
+Eigen::Vector2d cell_size_m(const PadLayout& pl) {
+  if (pl.rows > 1 || pl.cols <= 1) {
+    return {pl.cols > 1 ? std::abs(pl.cell_centers_m(0, 1) - pl.cell_centers_m(0, 0)) : 0.02,
+            pl.rows > 1 ? std::abs(pl.cell_centers_m(1, pl.cols) - pl.cell_centers_m(1, 0)) : 0.02};
+  }
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < pl.cols; ++i) {
+    for (int j = i + 1; j < pl.cols; ++j) d = std::min(d, (pl.cell_centers_m.col(i) - pl.cell_centers_m.col(j)).cwiseAbs().maxCoeff());
+  }
+  return Eigen::Vector2d::Constant(d);
+}
+
+double nice_scale_top(double v) {
+  const double decade = std::pow(10.0, std::floor(std::log10(v)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (m * decade >= v * (1.0 - 1e-12)) return m * decade;
+  }
+  return 10.0 * decade;
+}
+
+double TactileMonitor::auto_scale_kpa() const {
+  return nice_scale_top(std::max(scale_floor_kpa_, static_cast<double>(peak_kpa_.max())));
 }
 
 double TactileMonitor::total_force_n(const sensors::TactileFrame& f) const {
   if (!f.pressure.layout) return 0.0;
   double total = 0.0;
   for (int p = 0; p < f.pressure.layout->pad_count(); ++p) {
-    const PadLayout& pl = f.pressure.layout->pads[p];
-    const double px = pl.cols > 1 ? std::abs(pl.cell_centers_m(0, 1) - pl.cell_centers_m(0, 0)) : 0.02;
-    const double py = pl.rows > 1 ? std::abs(pl.cell_centers_m(1, pl.cols) - pl.cell_centers_m(1, 0)) : 0.02;
-    total += 1000.0 * px * py * f.pressure.pad(p).sum();  // kPa * m^2 * 1000 = N
+    total += 1000.0 * cell_size_m(f.pressure.layout->pads[p]).prod() * f.pressure.pad(p).sum();  // kPa * m^2 * 1000 = N
   }
   return total;
 }
@@ -95,6 +116,7 @@ void TactileMonitor::on_frame(const sensors::TactileFrame& f) {
   force_n.push(static_cast<float>(total));
   true_force_n.push(static_cast<float>(truth));
   surface_contact_n.push(static_cast<float>(surface_contact_latest_));
+  peak_kpa_.push(static_cast<float>(f.pressure.pressure_kpa.size() > 0 ? f.pressure.pressure_kpa.maxCoeff() : 0.0));
 
   ++totals_.frames;
   const auto& p = f.pressure.pressure_kpa;
@@ -150,9 +172,7 @@ HeatmapLayout::HeatmapLayout(const SensorLayout& layout, double width_px, double
   double x_max = -std::numeric_limits<double>::infinity(), y_max = x_max;
   x_min_ = y_min_ = std::numeric_limits<double>::infinity();
   for (const auto& pl : layout.pads) {
-    Eigen::Vector2d pitch(0.02, 0.02);
-    if (pl.cols > 1) pitch.x() = std::abs(pl.cell_centers_m(0, 1) - pl.cell_centers_m(0, 0));
-    if (pl.rows > 1) pitch.y() = std::abs(pl.cell_centers_m(1, pl.cols) - pl.cell_centers_m(1, 0));
+    const Eigen::Vector2d pitch = cell_size_m(pl);
     pitch_.push_back(pitch);
     for (int k = 0; k < pl.cells(); ++k) {
       x_min_ = std::min(x_min_, pl.cell_centers_m(0, k) - 0.5 * pitch.x());

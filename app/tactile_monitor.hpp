@@ -59,6 +59,11 @@ class TactileMonitor {
   Series opening_mm, accel0_g, accel1_g, force_n, true_force_n, surface_contact_n;
   [[nodiscard]] const TactileTotals& totals() const { return totals_; }       // since the app started
   [[nodiscard]] double latest_surface_contact_n() const { return surface_contact_latest_; }
+  // The heat maps' automatic colour scale (docs/sensors.md): the largest cell pressure of the
+  // last second of frames, rounded up to 1, 2, 2.5 or 5 x 10^k kPa, and at least twice the
+  // sensor's detection threshold (2 kPa at least). A normal grip then fills most of the scale
+  // on any sensor, and the scale does not flicker from frame to frame.
+  [[nodiscard]] double auto_scale_kpa() const;
 
  private:
   void attach();
@@ -74,7 +79,15 @@ class TactileMonitor {
   Eigen::VectorXd first_kpa_;
   TactileTotals totals_;
   double surface_contact_latest_ = 0.0;
+  Series peak_kpa_{50};
+  double scale_floor_kpa_ = 3.6;
 };
+
+// The rounding of auto_scale_kpa: the smallest 1, 2, 2.5 or 5 x 10^k at or above `v` (> 0).
+double nice_scale_top(double v);
+// The size (x, y) of a pad's cells: grids from neighbouring centres; a taxel list (one row of
+// arbitrary centres) from its closest pair of centres.
+Eigen::Vector2d cell_size_m(const PadLayout& pad);
 
 // Sum of the normal contact forces between the gripper or the objects near the hand and the
 // static scenery except the floor (table, elevation, ramp), from the physics solver.

@@ -146,6 +146,20 @@ void BM_VotingFusedFramesAndRegraspHammer(benchmark::State& state) {
   state.counters["model_entries"] = static_cast<double>(std::get<VotingModel>(h.model).size());
 }
 
+// The same as BM_VotingFusedFramesAndRegraspHammer with every mean-shift start run to
+// convergence (join_distance 0): the reference the fast path is checked against
+// (FastInference.JoiningFoundEndsGivesTheModesOfFullRuns), for the speed-up.
+void BM_VotingFusedFramesAndRegraspHammerFullRuns(benchmark::State& state) {
+  const FusedHammerCase& h = fused_hammer();
+  LocalizationModel model = h.model;
+  std::get<VotingModel>(model).params.mean_shift.join_distance = 0.0;
+  for (auto _ : state) {
+    const auto observed = tasks::grasp_observed_parts(h.held_out, h.setup);
+    PoseEstimate e = infer_pose(model, observed, 7);
+    benchmark::DoNotOptimize(e);
+  }
+}
+
 // The same grasps with each stage's frames averaged first (`--frames mean --explore`): one image
 // at rest and one of the re-grasp vote.
 void BM_VotingMeanFrameAndRegraspHammer(benchmark::State& state) {
@@ -164,6 +178,7 @@ void BM_VotingMeanFrameAndRegraspHammer(benchmark::State& state) {
 
 BENCHMARK(BM_VotingInferOneGrasp)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingFusedFramesAndRegraspHammer)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VotingFusedFramesAndRegraspHammerFullRuns)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingMeanFrameAndRegraspHammer)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingInferOneHammerGrasp)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VotingFeaturesAndInfer)->Unit(benchmark::kMillisecond);

@@ -9,6 +9,9 @@
 #include "algorithms/tactile/dtw.hpp"
 #include "algorithms/tactile/pca.hpp"
 #include "algorithms/tactile/similarity.hpp"
+#include "engine/scene/scene_spec.hpp"
+#include "engine/sensors/sensor_file.hpp"
+#include "engine/tasks/grasp.hpp"
 
 namespace {
 
@@ -80,5 +83,24 @@ void BM_Warp(benchmark::State& state) {
   state.SetLabel("2x8x8 image by an SE(2) pose");
 }
 BENCHMARK(BM_Warp)->Unit(benchmark::kNanosecond);
+
+// One tactile frame (pressure model: ray casts, spreading, cell means; then the read-out) of a
+// settled grasp of the spatula (a convex compound), per sensor file: the cost of a denser array
+// (issue 18's target: a 16 x 16 frame at most 4x an 8 x 8 one; docs/sensors.md has the figures).
+void BM_SensorFrame(benchmark::State& state) {
+  // Arg 3: fine-16x16 sampled 4 x 4 per taxel (2.5 mm, twice as fine as the thesis's field).
+  static const char* names[] = {"thesis-8x8", "fine-16x16", "triaxial-4x4", "fine-16x16"};
+  const std::string name = names[state.range(0)];
+  scene::SceneSpec base = scene::load_scene("grasp");
+  sensors::apply_sensor(sensors::load_sensor(name), base.tactile);
+  if (state.range(0) == 3) base.tactile.samples_per_cell = 4;
+  tasks::GraspRequest req;
+  req.object = scene::load_object("spatula");
+  req.pose = {2.0, 0.0, 20.0};
+  tasks::GraspSession s = tasks::perform_grasp(base, req, 1);
+  for (auto _ : state) benchmark::DoNotOptimize(s.sensor->read_now().pressure.pressure_kpa.data());
+  state.SetLabel(name + (state.range(0) == 3 ? " (4 x 4 samples per taxel)" : "") + " on the spatula");
+}
+BENCHMARK(BM_SensorFrame)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

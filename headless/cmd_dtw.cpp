@@ -6,6 +6,7 @@
 #include "algorithms/tactile/normalization.hpp"
 #include "engine/io/csv.hpp"
 #include "engine/io/tactile_csv.hpp"
+#include "engine/tasks/tactile_features.hpp"
 #include "headless/commands.hpp"
 
 namespace tactus::cli {
@@ -24,6 +25,7 @@ Command dtw_command() {
        {"--window", "W", "Sakoe-Chiba half-width in frames, 0 .. 1000000 (default: no window)"},
        {"--subtract-first", "", "subtract each series' first frame from its frames"},
        {"--normalize", "", "standardize every cell over its series"},
+       {"--channels", "NAME", "pressure|shear|both: what is compared (default pressure; shear needs the files' shear columns)"},
        {"--gamma-c", "G", "intensity kernel, 1/value^2, 0 .. 1e6 (default 1)"},
        {"--gamma-p", "G", "position kernel, 1/cell^2, 0 .. 1e6 (default 2)"},
        {"--out", "M.csv", "where to write the matrix"},
@@ -39,18 +41,20 @@ Command dtw_command() {
             KernelParams params;
             params.gamma_c = args.number_or("--gamma-c", params.gamma_c, 0.0, 1e6);
             params.gamma_p = args.number_or("--gamma-p", params.gamma_p, 0.0, 1e6);
+            const tasks::FeatureChannels channels = tasks::feature_channels_from_name(
+                args.choice_or("--channels", tasks::feature_channels_names(), "pressure"), args.prefix());
             std::vector<Eigen::MatrixXd> frames;
             std::shared_ptr<const SensorLayout> layout;
             for (const auto& f : files) {
-              io::TactileCsv csv = io::read_tactile_csv(f);
-              if (!layout) layout = csv.series.layout;
-              if (csv.series.cells() != layout->total_cells()) {
-                throw InputError(f + ": " + std::to_string(csv.series.cells()) + " cells, but " +
+              TactileSeries series = tasks::analysis_series(io::read_tactile_csv(f), channels, f);
+              if (!layout) layout = series.layout;
+              if (series.cells() != layout->total_cells()) {
+                throw InputError(f + ": " + std::to_string(series.cells()) + " cells, but " +
                                  files.front() + " has " + std::to_string(layout->total_cells()));
               }
-              if (args.has("--subtract-first")) subtract_first_frame(csv.series.frames);
-              if (args.has("--normalize")) standardize_cells(csv.series.frames);
-              frames.push_back(std::move(csv.series.frames));
+              if (args.has("--subtract-first")) subtract_first_frame(series.frames);
+              if (args.has("--normalize")) standardize_cells(series.frames);
+              frames.push_back(std::move(series.frames));
             }
             const KernelSimilarity kernel(*layout, params);
             const Eigen::MatrixXd m = dtw_similarity_matrix(kernel, frames, window, [](int done, int total) {
@@ -66,6 +70,7 @@ Command dtw_command() {
             out["window"] = window < 0 ? Json(nullptr) : Json(window);
             out["subtract_first"] = args.has("--subtract-first");
             out["normalize"] = args.has("--normalize");
+            if (channels != tasks::FeatureChannels::pressure) out["channels"] = tasks::feature_channels_name(channels);
             Json matrix = Json::array();
             for (Eigen::Index i = 0; i < m.rows(); ++i) {
               Json row = Json::array();

@@ -1,3 +1,4 @@
+#include "algorithms/common/error.hpp"
 #include "engine/io/grasp_dataset.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/tasks/grasp_collection.hpp"
@@ -22,6 +23,8 @@ Command grasps_command() {
        {"--angle-max", "DEG", "largest handle angle, -360 .. 360 (default: the object's)"},
        {"--frames", "K", "frames recorded per grasp after settling, 1 .. 100 (default 1)"},
        {"--regrasp-cm", "D", "exploration: re-grasp D cm further along the handle after the frames and record as many again, -10 .. 10 (default: none)"},
+       {"--phases", "", "also record every frame while the jaws close and the object settles, and while the hand lifts and holds (frames tagged closing|settling|lift; docs/localization.md)"},
+       {"--lift-mm", "H", "with --phases: lift height, 0 .. 50 mm (default 5)"},
        {"--scene", "NAME|PATH", "scene giving gripper, table and [tactile] settings (default: grasp)"},
        {"--seed", "N", "seed of every random choice (default 0)"},
        {"--json", "", "print one JSON object"}}};
@@ -36,6 +39,9 @@ Command grasps_command() {
             if (args.has("--angle-max")) o.angle_max_deg = args.number("--angle-max", -360.0, 360.0);
             o.frames = static_cast<int>(args.integer_or("--frames", 1, 1, 100));
             if (args.has("--regrasp-cm")) o.regrasp_cm = args.number("--regrasp-cm", -10.0, 10.0);
+            o.phases = args.has("--phases");
+            if (args.has("--lift-mm") && !o.phases) throw InputError(args.prefix() + ": --lift-mm needs --phases");
+            o.lift_mm = args.number_or("--lift-mm", 5.0, 0.0, 50.0);
             const auto base = scene::load_scene(args.text_or("--scene", "grasp"));
             const auto dataset = tasks::collect_grasps(base, object, o, args.seed(), [](int done, int total) {
               if (done % 10 == 0 || done == total) progress("grasps: " + std::to_string(done) + "/" + std::to_string(total));

@@ -31,6 +31,7 @@ std::vector<OptionSpec> method_options() {
       {"--threshold-kpa", "T", "a cell is an observation above T kPa, 0 .. 1000 (default 2)"},
       {"--frames", "last|mean|fuse", "image of a grasp: its last frame, the mean of its frames, or fuse: every frame votes (models from the mean) (default last)"},
       {"--explore", "", "also use the grasps' exploratory frames (a re-grasp further along the handle: `grasps --regrasp-cm`), tracked by the commanded hand motion"},
+      {"--fuse-phases", "LIST", "with --frames fuse: the phases whose frames vote, comma-separated from closing,settling,rest,lift (default rest: the most accurate, docs/localization.md; files without `grasps --phases` have rest frames only)"},
       {"--neighbors", "K", "voting: nearest appearances per patch, 1 .. 1000 (default 5)"},
       {"--bandwidth-cm", "H", "voting, phor: kernel bandwidth of positions, 0.01 .. 100 (default voting 2, phor 1)"},
       {"--bandwidth-deg", "A", "voting, phor: kernel bandwidth of angles, 0.1 .. 180 (default voting 20, phor 15)"},
@@ -46,6 +47,8 @@ std::vector<OptionSpec> method_options() {
       {"--icp-iterations", "N", "icp: iteration cap, 1 .. 10000 (default 50)"},
       {"--codebook", "K", "phor: appearance codebook size, 1 .. 10000 (default 32)"},
       {"--particles", "M", "phor: particles per density and message, 10 .. 100000 (default 1000)"},
+      {"--calibration-folds", "F", "scale the reported spread by an inner cross-validation (localize: on each fold's training grasps; localize fit: on all grasps, stored in the model file), F inner folds, 0 = the methods' raw spread, 0 .. 100 (default 5)"},
+      {"--calibration-trials", "N", "training grasps localized by the inner cross-validation, 1 .. 100000 (default 20)"},
       {"--seed", "N", "seed of every random choice (default 0)"},
   };
 }
@@ -93,6 +96,24 @@ tasks::LocalizationSetup setup_from(const Args& args, loc::Method method) {
   s.features.threshold_kpa = args.number_or("--threshold-kpa", 2.0, 0.0, 1000.0);
   s.frames = io::frame_choice_from_name(args.choice_or("--frames", {"last", "mean", "fuse"}, "last"));
   s.explore = args.has("--explore");
+  if (args.has("--fuse-phases")) {
+    if (s.frames != io::FrameChoice::kFuse) throw InputError(args.prefix() + ": --fuse-phases needs --frames fuse");
+    s.fuse_phases.clear();
+    std::string list = args.text("--fuse-phases");
+    std::size_t start = 0;
+    while (start <= list.size()) {
+      const std::size_t end = std::min(list.find(',', start), list.size());
+      const std::string name = list.substr(start, end - start);
+      try {
+        s.fuse_phases.push_back(io::frame_phase_from_name(name));
+      } catch (const InputError& e) {
+        throw InputError(args.prefix() + ": --fuse-phases: " + e.what());
+      }
+      start = end + 1;
+    }
+  }
+  s.calibration_folds = static_cast<int>(args.integer_or("--calibration-folds", 5, 0, 100));
+  s.calibration_trials = static_cast<int>(args.integer_or("--calibration-trials", 20, 1, 100000));
   auto& v = s.params.voting;
   v.bandwidth = {0.02, deg_to_rad(20.0)};
   v.neighbors = static_cast<int>(args.integer_or("--neighbors", 5, 1, 1000));
@@ -185,7 +206,9 @@ Command fit_command() {
       "localize fit",
       "build an in-hand localization model from every grasp of a dataset and save it",
       "Every grasp needs its true pose. The model file (format tactus.localization-model) keeps\n"
-      "the method, its parameters and the feature settings, so `localize infer` applies it as fit.",
+      "the method, its parameters and the feature settings, so `localize infer` applies it as fit,\n"
+      "and the spread scale fitted by an inner cross-validation on the grasps (--calibration-folds),\n"
+      "by which `localize infer` scales every mode's covariance.",
       with({{"--data", "FILE", "grasp dataset (JSON Lines, format tactus.grasp-dataset)"},
             {"--method", "voting|icp|phor", "localization method"},
             {"--out", "MODEL", "model file to write (JSON)"},
@@ -210,8 +233,10 @@ Command infer_command() {
   CommandSpec spec{
       "localize infer",
       "estimate the in-hand pose of every grasp of a dataset with a saved model",
-      "Each grasp is localized on its own, with the model's feature settings. Where the file has\n"
-      "true poses, errors are printed too (angle modulo the model's object symmetry).",
+      "Each grasp is localized on its own, with the model's feature settings. Every mode's cov is\n"
+      "scaled by the model file's spread_scale (a file without one: factor 1); `spread_scale` in\n"
+      "the output says which. Where the file has true poses, errors are printed too (angle modulo\n"
+      "the model's object symmetry).",
       {{"--model", "MODEL", "model file from `localize fit`"},
        {"--data", "FILE", "grasp dataset (true poses optional)"},
        {"--explore", "", "also use the grasps' exploratory frames (re-grasp), mapped by their commanded hand motion"},

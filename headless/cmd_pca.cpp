@@ -5,6 +5,7 @@
 #include "algorithms/tactile/pca.hpp"
 #include "engine/io/pca_json.hpp"
 #include "engine/io/tactile_csv.hpp"
+#include "engine/tasks/tactile_features.hpp"
 #include "headless/commands.hpp"
 
 namespace tactus::cli {
@@ -27,17 +28,20 @@ Command pca_command() {
       "Variances are of the data along each direction (divided by frames - 1); each direction's\n"
       "largest entry is positive. Frames CSV as for `similarity` (docs/tactile-analysis.md).",
       {{"--frames", "FILE.csv", "tactile frames", true},
+       {"--channels", "NAME", "pressure|shear|both: what is compared (default pressure; shear needs the file's shear columns)"},
        {"--components", "K", "number of components, 1 .. min(frames, cells)"},
        {"--out", "PCA.json", "also save the model (format tactus.pca-model)"},
        {"--json", "", "print one JSON object"}}};
   return {spec, [](const Args& args) {
             std::vector<TactileSeries> series;
             const std::vector<std::string> files = args.texts("--frames");
+            const tasks::FeatureChannels channels = tasks::feature_channels_from_name(
+                args.choice_or("--channels", tasks::feature_channels_names(), "pressure"), args.prefix());
             if (files.empty()) {
               throw InputError(args.prefix() + ": missing required option --frames FILE.csv");
             }
             for (const auto& f : files) {
-              series.push_back(io::read_tactile_csv(f).series);
+              series.push_back(tasks::analysis_series(io::read_tactile_csv(f), channels, f));
               if (series.back().cells() != series.front().cells()) {
                 throw InputError(f + ": " + std::to_string(series.back().cells()) + " cells, but " +
                                  files.front() + " has " + std::to_string(series.front().cells()));
@@ -55,6 +59,7 @@ Command pca_command() {
             Json out;
             out["frames"] = model.sample_count;
             out["cells"] = model.dims();
+            if (channels != tasks::FeatureChannels::pressure) out["channels"] = tasks::feature_channels_name(channels);
             out["total_variance"] = model.total_variance;
             out["explained_variance"] = vector_list(model.explained_variance);
             out["explained_variance_ratio"] = vector_list(model.explained_variance_ratio());

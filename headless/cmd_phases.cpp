@@ -5,6 +5,7 @@
 #include "algorithms/tactile/action_phases.hpp"
 #include "engine/io/csv.hpp"
 #include "engine/io/tactile_csv.hpp"
+#include "engine/tasks/tactile_features.hpp"
 #include "headless/commands.hpp"
 
 namespace tactus::cli {
@@ -21,6 +22,7 @@ Command phases_command() {
       "self-tuning scales) or kernel (the raw similarity, as in the thesis); see\n"
       "docs/tactile-analysis.md. --out writes series,row,t,cluster,phase per frame.",
       {{"--frames", "FILE.csv", "tactile frames of one series", true},
+       {"--channels", "NAME", "pressure|shear|both: what is compared (default pressure; shear needs the file's shear columns)"},
        {"--k", "K", "number of phases, 1 .. frames of the shortest series"},
        {"--seed", "N", "seed of the k-means++ seeding (default 0)"},
        {"--affinity", "NAME", "local-scaling|kernel (default local-scaling)"},
@@ -35,6 +37,8 @@ Command phases_command() {
             if (files.empty()) {
               throw InputError(args.prefix() + ": missing required option --frames FILE.csv");
             }
+            const tasks::FeatureChannels channels = tasks::feature_channels_from_name(
+                args.choice_or("--channels", tasks::feature_channels_names(), "pressure"), args.prefix());
             PhaseOptions options;
             options.seed = args.seed();
             options.kernel.gamma_c = args.number_or("--gamma-c", options.kernel.gamma_c, 0.0, 1e6);
@@ -46,7 +50,7 @@ Command phases_command() {
             std::vector<TactileSeries> series;
             int shortest = 0;
             for (const auto& f : files) {
-              series.push_back(io::read_tactile_csv(f).series);
+              series.push_back(tasks::analysis_series(io::read_tactile_csv(f), channels, f));
               if (series.back().cells() != series.front().cells()) {
                 throw InputError(f + ": " + std::to_string(series.back().cells()) + " cells, but " +
                                  files.front() + " has " + std::to_string(series.front().cells()));
@@ -59,6 +63,7 @@ Command phases_command() {
             Json out;
             out["k"] = k;
             out["affinity"] = affinity_kind_name(options.affinity.kind);
+            if (channels != tasks::FeatureChannels::pressure) out["channels"] = tasks::feature_channels_name(channels);
             out["seed"] = options.seed;
             Json eig = Json::array();
             for (Eigen::Index i = 0; i < result.eigenvalues.size(); ++i) eig.push_back(result.eigenvalues[i]);

@@ -117,6 +117,10 @@ AllConfig make_config(bool quick, int threads) {
     c.localization.objects = {"screwdriver", "tape"};
     c.localization.grasps_per_object = 8;
     c.localization.group_size = 4;
+    // Two inner folds instead of five: the spread calibration's PHOR models were four fifths of
+    // a quick run's CPU time (116 of 140 s), and two folds run the same code.
+    c.localization.setup.calibration_folds = 2;
+    c.localization.evidence_setup.calibration_folds = 2;
     c.timeseries.actions.count = 3;
     c.timeseries.grasps.count = 10;
     c.demos = 2;
@@ -690,8 +694,9 @@ Command reproduce_all_command() {
       "and on the ramp, 3 runs each (Fig. 4.4). DIR/report.md puts the thesis's numbers beside ours and\n"
       "lists the machine and the time of every part; results.json and timing.json hold the numbers;\n"
       "DIR/localization, timeseries, skill and learning the raw files (docs/reproduction.md).\n"
-      "--quick uses tiny counts (2 tools x 8 grasps, 3 + 3 actions, 2 demonstrations, 1 run of 1 update\n"
-      "of 2 episodes) to check that everything runs; its numbers mean nothing.\n"
+      "--quick uses tiny counts (2 tools x 8 grasps with a 2-fold spread calibration, 3 + 3 actions,\n"
+      "2 demonstrations, 1 run of 1 update of 2 episodes) to check that everything runs; its numbers mean\n"
+      "nothing.\n"
       "After every part and every learning set it checkpoints to DIR/reproduce.checkpoint.json (atomically;\n"
       "removed at the end): a killed run continues with --resume DIR and ends with the same result files.",
       {{"--out", "DIR", "folder for the report and every result (created if missing)"},

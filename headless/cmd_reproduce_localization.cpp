@@ -49,6 +49,8 @@ Command reproduce_localization_command() {
        {"--angle-prior", "training|any", "reachable angles from the training grasps, or any angle as in the thesis (default training)"},
        {"--frames", "K", "new evidence: frames recorded per grasp at rest, 1 .. 100 (default 1: the thesis)"},
        {"--regrasp-cm", "D", "new evidence: re-grasp D cm further along the handle, -10 .. 10 (default: none)"},
+       {"--phases", "", "new evidence: also record and fuse the frames of the closing, the settling and a 5 mm lift"},
+       {"--calibration-folds", "F", "inner folds of the spread calibration on each fold's training grasps, 0 = the raw spread, 0 .. 100 (default 5)"},
        {"--regrasp-objects", "LIST", "comma-separated objects that get the re-grasp (default hammer)"},
        {"--threads", "N", "worker threads, 1 .. 64 (default: the hardware's; results do not depend on it)"},
        {"--json", "", "print one JSON object"}}};
@@ -100,6 +102,9 @@ Command reproduce_localization_command() {
                 }
               }
             }
+            o.phases = args.has("--phases");
+            o.setup.calibration_folds = static_cast<int>(args.integer_or("--calibration-folds", 5, 0, 100));
+            o.evidence_setup.calibration_folds = o.setup.calibration_folds;
             o.evidence_setup.params = o.setup.params;
             o.threads = static_cast<int>(args.integer_or("--threads", 0, 1, 64));
             o.progress = [](const std::string& line) { progress(line); };

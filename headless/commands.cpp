@@ -28,6 +28,10 @@ const std::vector<Command>& all_commands() {
       actions_command(),
       reproduce_all_command(),
       reproduce_timeseries_command(),
+      robot_info_command(),
+      robot_fk_command(),
+      sensor_synth_log_command(),
+      sensor_fit_command(),
 #ifdef TACTUS_HAVE_RENDER
       render_command(),
 #endif

@@ -28,6 +28,10 @@ Command reproduce_localization_command();  // cmd_reproduce_localization.cpp: Ta
 Command actions_command();             // cmd_actions.cpp: in-hand push / pull recordings
 Command reproduce_all_command();       // cmd_reproduce.cpp: every experiment, one report
 Command reproduce_timeseries_command();  // cmd_reproduce.cpp: the time-series experiment (Fig. 4.3)
+Command robot_info_command();  // cmd_robot.cpp: a URDF robot's links, joints, pads
+Command robot_fk_command();    // cmd_robot.cpp: forward kinematics of a URDF robot
+Command sensor_synth_log_command();    // cmd_sensor.cpp: a press log of a known sensor
+Command sensor_fit_command();          // cmd_sensor.cpp: calibrate a sensor file from a press log
 #ifdef TACTUS_HAVE_RENDER
 Command render_command();  // cmd_render.cpp: needs the renderer (built with the app)
 #endif

@@ -27,6 +27,7 @@ file(GLOB TACTUS_PY_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(_core ${TACTUS_PY_BINDINGS})
 target_include_directories(_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+tactus_pch(_core ${TACTUS_PCH_ENGINE} pybind11/pybind11.h pybind11/stl.h pybind11/numpy.h pybind11/eigen.h)
 target_link_libraries(_core PRIVATE tactus_engine tactus_warnings)
 if(TACTUS_BUILD_APP)
   target_link_libraries(_core PRIVATE tactus_render)
@@ -63,7 +64,7 @@ if(TACTUS_BUILD_TESTS)
     add_test(NAME python_${stem}
              COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider ${t}
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/python)
-    set_tests_properties(python_${stem} PROPERTIES LABELS "python"
+    set_tests_properties(python_${stem} PROPERTIES LABELS "python" COST 60
       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};TACTUS_HEADLESS_BIN=$<TARGET_FILE:tactus-headless>;TACTUS_TEST_DATA_DIR=${CMAKE_SOURCE_DIR}/tests/data")
   endforeach()
 endif()

@@ -7,10 +7,10 @@
 #         tests/engine, tests/headless and tests/threaded except those labelled `long` or `no-asan`
 #         or named in the CMake list TACTUS_ASAN_SKIP (target tactus_tests_sanitize), and the fuzz
 #         corpus replays; then ctest there without the tests labelled `slow`, `long`, `no-asan`
-#         and without the slow single tests of ASAN_EXCLUDE below (each module stays covered).
+#         and without the slow single tests of ASAN_GTEST_EXCLUDE below (each module stays covered).
 #   tsan  ThreadSanitizer build in $TSAN_DIR of the libraries and the programs labelled `threaded`
 #         (target tactus_tests_threaded; no CLI), and ctest -L threaded there without the tests of
-#         TSAN_EXCLUDE (they rerun a threaded fixture already run by a test that stays).
+#         TSAN_EXCLUDE and TSAN_GTEST_EXCLUDE (empty now).
 #
 # usage: scripts/ci-sanitize.sh [asan|tsan|all]      (default all)
 # env:   JOBS (default nproc), ASAN_DIR (build/san-asan), TSAN_DIR (build/san-tsan),
@@ -40,26 +40,27 @@ CTEST_TIMEOUT=${CTEST_TIMEOUT:-900}
 
 # Single tests left out of the ASan run: the slowest there, each a longer run of code that faster
 # tests of the same module exercise under ASan as well (docs/hardening.md lists what covers what).
+# The programs labelled `one-process` (scraping, scrape_control, inhand_actions, the studio's
+# learning) are one ctest test each, so their left-out tests are a GoogleTest filter
+# (TACTUS_GTEST_EXCLUDE, patterns joined by ':'); their suite fixture is built once per program,
+# which is what made the others too slow to keep before.
 ASAN_EXCLUDE=(
-  'Scraping\.LearningBeatsZeroFeedbackOnTheElevatedTable'  # learning: ThreadedLearning.*, ScrapingCli
-  'Scraping\.LearningGivesTheSameBytesOnOneOrTwoThreads'   # ThreadedLearning.EpisodesOnTwoThreads...
-  'Scraping\.VotingAlignmentLocalizesEachFirstImage'       # voting: tests/headless/localize, localization replay
-  # Each rebuilds the Scraping fixture (4 demonstrations and a skill; about 200 s under ASan at
-  # load 9) for a check faster tests make: the skill replay and ScrapingCli (file round trip),
-  # FailedEpisodes.* (a set without success), ZeroFeedbackOnThePlainTable (the episode runner).
-  'Scraping\.(SkillFileRoundTrips|ASetInWhichEveryEpisodeLosesTheTool|EpisodeRejectsBadInput)'
-  # Each reruns the InHandActions fixture (eight actions on two threads; 25 to 224 s a test under
-  # ASan at load 8); SameSeedSameBytesOnOneThread keeps the fixture, TimeSeriesDtw.* the DTW code.
-  'InHandActions\.(HandleSlidesThroughTheGrip|SlowerActionsHaveLongerSeries|DrawsAreSeededAndSided|NamesAndBadNames|TimeSeriesSimilaritySeparates)'
+  'SensorCli.FitOfASynthesisedLogRecoversTheKnownSensor'  # 300 s under ASan: algorithms_sensor_fit's fits (SensorFit.*)
 )
-# Under TSan: the InHandActions fixture (eight actions recorded on two threads) runs again for every
-# test of the suite; SameSeedSameBytesOnOneThread keeps it (and compares with one thread).
-TSAN_EXCLUDE=(
-  'InHandActions\.(HandleSlidesThroughTheGrip|SlowerActionsHaveLongerSeries|DrawsAreSeededAndSided|NamesAndBadNames|TimeSeriesSimilaritySeparates)'
+ASAN_GTEST_EXCLUDE=(
+  'Scraping.LearningBeatsZeroFeedbackOnTheElevatedTable'  # learning: ThreadedLearning.*, ScrapingCli
+  'Scraping.LearningGivesTheSameBytesOnOneOrTwoThreads'   # ThreadedLearning.EpisodesOnTwoThreads...
+  'Scraping.VotingAlignmentLocalizesEachFirstImage*'      # voting: tests/headless/localize, localization replay
 )
+# Under TSan nothing is left out now that InHandActions builds its fixture once.
+TSAN_EXCLUDE=()
+TSAN_GTEST_EXCLUDE=()
 join_re() { local IFS='|'; printf '%s' "$*"; }
-ASAN_CTEST_ARGS=${ASAN_CTEST_ARGS:--LE slow|long|no-asan -E _NOT_BUILT$|$(join_re "${ASAN_EXCLUDE[@]}")}
-TSAN_CTEST_ARGS=${TSAN_CTEST_ARGS:--L threaded -E $(join_re "${TSAN_EXCLUDE[@]}")}
+join_filter() { local IFS=':'; printf '%s' "$*"; }
+asan_exclude_re=_NOT_BUILT\$
+if [ ${#ASAN_EXCLUDE[@]} -gt 0 ]; then asan_exclude_re="$asan_exclude_re|$(join_re "${ASAN_EXCLUDE[@]}")"; fi
+ASAN_CTEST_ARGS=${ASAN_CTEST_ARGS:--LE slow|long|no-asan -E $asan_exclude_re}
+TSAN_CTEST_ARGS=${TSAN_CTEST_ARGS:--L threaded${TSAN_EXCLUDE:+ -E $(join_re "${TSAN_EXCLUDE[@]}")}}
 
 stamp() { printf '[%s] sanitize: %s\n' "$(date +%H:%M:%S)" "$*"; }
 
@@ -103,7 +104,8 @@ run_ctest() {  # dir, selection args...
 
 run_asan() {
   stamp "configure $ASAN_DIR ($SAN_CXX, address,undefined, $dbg)"
-  cmake -S . -B "$ASAN_DIR" "${common[@]}" -DTACTUS_SANITIZE=address >/dev/null
+  cmake -S . -B "$ASAN_DIR" "${common[@]}" -DTACTUS_SANITIZE=address \
+    "-DTACTUS_GTEST_EXCLUDE=$(join_filter "${ASAN_GTEST_EXCLUDE[@]}")" >/dev/null
   stamp "build $ASAN_DIR (target tactus_tests_sanitize)"
   cmake --build "$ASAN_DIR" -j "$JOBS" --target tactus_tests_sanitize
   stamp "test $ASAN_DIR ($ASAN_CTEST_ARGS)"
@@ -113,7 +115,8 @@ run_asan() {
 
 run_tsan() {
   stamp "configure $TSAN_DIR ($SAN_CXX, thread, $dbg)"
-  cmake -S . -B "$TSAN_DIR" "${common[@]}" -DTACTUS_SANITIZE=thread >/dev/null
+  cmake -S . -B "$TSAN_DIR" "${common[@]}" -DTACTUS_SANITIZE=thread \
+    "-DTACTUS_GTEST_EXCLUDE=$(join_filter "${TSAN_GTEST_EXCLUDE[@]}")" >/dev/null
   stamp "build $TSAN_DIR (programs labelled threaded)"
   cmake --build "$TSAN_DIR" -j "$JOBS" --target tactus_tests_threaded
   stamp "test $TSAN_DIR ($TSAN_CTEST_ARGS)"

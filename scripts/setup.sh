@@ -19,7 +19,7 @@ packages=(
   # project's own virtual environment .venv is made (the PyPI packages go there, not here).
   python3 python3-dev python3-venv
   # Robots from URDF, objects from meshes and their convex decomposition (HACD).
-  liburdfdom-dev libassimp-dev libbullet-extras-dev
+  liburdfdom-dev libtinyxml-dev libassimp-dev libbullet-extras-dev
 )
 # (`scripts/setup.sh fuzz`, as scripts/fuzz.sh calls it, installs the same list.)
 

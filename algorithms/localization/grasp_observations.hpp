@@ -21,6 +21,10 @@ struct TrainingGrasp {
 struct ObservedGrasp {
   std::vector<Observation> observations;
   Se2 to_common;
+  // How much this part's evidence counts, in (0, 1]: the voting scheme scales its votes' weights
+  // by it (a frame taken while the jaws were still closing presses less and is trusted less);
+  // ICP and PHOR use every part in full.
+  double weight = 1.0;
 };
 
 // An observation moved rigidly by `t` (position and gradient orientation; the appearance is the

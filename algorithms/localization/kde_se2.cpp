@@ -63,7 +63,15 @@ void Se2Kde::add(const Se2& pose, double weight) {
 }
 
 double Se2Kde::distance2(const Se2& a, const Se2& b) const {
-  const double dx = a.x - b.x, dy = a.y - b.y, dt = angle_diff(a.theta, b.theta);
+  // angle_diff without its remainder for differences within three half turns: there d - 2 pi is
+  // exact (Sterbenz), so the square is that of angle_diff's result.
+  double dt = a.theta - b.theta;
+  if (dt > kPi) {
+    dt = dt < 3.0 * kPi ? dt - 2.0 * kPi : angle_diff(a.theta, b.theta);
+  } else if (dt < -kPi) {
+    dt = dt > -3.0 * kPi ? dt + 2.0 * kPi : angle_diff(a.theta, b.theta);
+  }
+  const double dx = a.x - b.x, dy = a.y - b.y;
   return (dx * dx + dy * dy) * inv_hp2_ + dt * dt * inv_ht2_;
 }
 
@@ -105,6 +113,56 @@ Se2 Se2Kde::mean_shift_step(const Se2& at) const {
   const double at_theta = wrap_angle(at.theta);
   double sw = 0.0, sx = 0.0, sy = 0.0, st = 0.0;
   for (std::size_t j = 0; j < x_.size(); ++j) {
+    const double dx = x_[j] - at.x, dy = y_[j] - at.y;
+    const double dp2 = (dx * dx + dy * dy) * inv_hp2_;
+    if (dp2 > cutoff2_) continue;
+    const double dt = wrapped_diff(th_[j], at_theta);
+    const double u2 = dp2 + dt * dt * inv_ht2_;
+    if (u2 > cutoff2_) continue;
+    const double k = w_[j] * std::exp(-0.5 * u2);
+    sw += k;
+    sx += k * x_[j];
+    sy += k * y_[j];
+    st += k * dt;
+  }
+  if (sw <= 0.0) return at;
+  return {sx / sw, sy / sw, wrap_angle(at_theta + st / sw)};
+}
+
+void Se2Kde::particles_within(const Se2& center, double radius, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  const double r2 = radius * radius;
+  const double c_theta = wrap_angle(center.theta);
+  for (std::size_t j = 0; j < x_.size(); ++j) {
+    const double dx = x_[j] - center.x, dy = y_[j] - center.y;
+    const double dp2 = (dx * dx + dy * dy) * inv_hp2_;
+    if (dp2 > r2) continue;
+    const double dt = wrapped_diff(th_[j], c_theta);
+    if (dp2 + dt * dt * inv_ht2_ > r2) continue;
+    out.push_back(static_cast<std::uint32_t>(j));
+  }
+}
+
+double Se2Kde::density(const Se2& at, const std::vector<std::uint32_t>& candidates) const {
+  if (total_w_ <= 0.0) return 0.0;
+  const double at_theta = wrap_angle(at.theta);
+  double sum = 0.0;
+  for (const std::uint32_t j : candidates) {
+    const double dx = x_[j] - at.x, dy = y_[j] - at.y;
+    const double dp2 = (dx * dx + dy * dy) * inv_hp2_;
+    if (dp2 > cutoff2_) continue;
+    const double dt = wrapped_diff(th_[j], at_theta);
+    const double u2 = dp2 + dt * dt * inv_ht2_;
+    if (u2 > cutoff2_) continue;
+    sum += w_[j] * std::exp(-0.5 * u2);
+  }
+  return sum / total_w_;
+}
+
+Se2 Se2Kde::mean_shift_step(const Se2& at, const std::vector<std::uint32_t>& candidates) const {
+  const double at_theta = wrap_angle(at.theta);
+  double sw = 0.0, sx = 0.0, sy = 0.0, st = 0.0;
+  for (const std::uint32_t j : candidates) {
     const double dx = x_[j] - at.x, dy = y_[j] - at.y;
     const double dp2 = (dx * dx + dy * dy) * inv_hp2_;
     if (dp2 > cutoff2_) continue;

@@ -4,6 +4,7 @@
 // Theta is the smallest angle between two directions, so 359 and 1 degree are 2 degrees apart.
 // Used by the voting scheme (one density of all votes) and by PHOR (potentials and messages).
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "algorithms/common/rng.hpp"
@@ -49,6 +50,15 @@ class Se2Kde {
   // One mean-shift step from `at`: the kernel-weighted mean of the particles, angles averaged in
   // the tangent space at `at`. Returns `at` unchanged when no particle lies within the cutoff.
   [[nodiscard]] Se2 mean_shift_step(const Se2& at) const;
+
+  // The particles within normalized distance `radius` of `center` (u <= radius), in ascending
+  // index order; `out` is overwritten.
+  void particles_within(const Se2& center, double radius, std::vector<std::uint32_t>& out) const;
+  // density / mean_shift_step summed over `candidates` only (ascending indices). When they hold
+  // every particle within the cutoff of `at`, the result is bit for bit that of the full sum:
+  // the same terms are added in the same order, the others are skipped by both.
+  [[nodiscard]] double density(const Se2& at, const std::vector<std::uint32_t>& candidates) const;
+  [[nodiscard]] Se2 mean_shift_step(const Se2& at, const std::vector<std::uint32_t>& candidates) const;
 
   // A draw: a particle chosen by weight, plus Gaussian noise of the bandwidth.
   [[nodiscard]] Se2 sample(Rng& rng) const;

@@ -18,6 +18,13 @@ struct MeanShiftParams {
   int max_starts = 64;
   double start_spacing = 0.5;
   double merge_distance = 1.0;  // end points closer than this (bandwidth units) are one mode
+  // A run that comes within this many bandwidths of an end point already found stops and ends
+  // there (the run would climb to the same mode; it saves the slow last steps of every start in
+  // a mode's basin). 0: every start runs to convergence (the reference; same modes, see
+  // FastInference.JoiningFoundEndsGivesTheModesOfFullRuns). 0.2: most starts join (55 of 64 on
+  // the fused hammer case) and 0.2 cuts their steps by a third against 0.05; at 0.5 the test
+  // above loses a weak mode, 0.3 still passes.
+  double join_distance = 0.2;
 };
 
 // Runs mean shift from `start` to convergence.

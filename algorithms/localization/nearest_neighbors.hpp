@@ -1,6 +1,8 @@
 #pragma once
-// Exact k-nearest-neighbour search by brute force over the columns of a matrix. The models here
-// hold a few thousand points of at most 11 dimensions, where a linear scan beats tree building.
+// Exact k-nearest-neighbour search over the columns of a matrix. The models here hold a few
+// thousand points of at most 11 dimensions: a scan of the points sorted by their coordinate along
+// the principal axis, outward from the query's, which stops where no farther point can be nearer
+// (cheaper than a tree, exact).
 #include <Eigen/Core>
 #include <vector>
 
@@ -14,7 +16,7 @@ struct Neighbor {
 class NearestNeighbors {
  public:
   NearestNeighbors() = default;
-  explicit NearestNeighbors(Eigen::MatrixXd points) : points_(std::move(points)) {}
+  explicit NearestNeighbors(Eigen::MatrixXd points);
 
   [[nodiscard]] int size() const { return static_cast<int>(points_.cols()); }
   [[nodiscard]] int dimension() const { return static_cast<int>(points_.rows()); }
@@ -27,8 +29,16 @@ class NearestNeighbors {
 
  private:
   Eigen::MatrixXd points_;  // dimension x count
+  // The points in order of their coordinate along a unit axis (the principal one), for
+  // k_nearest: |a . (p - q)| <= |p - q|, so a search outward from the query's coordinate can
+  // stop once the coordinate gap exceeds the k-th best distance so far.
+  Eigen::VectorXd axis_;
+  Eigen::MatrixXd by_key_;          // dimension x count, columns in key order
+  std::vector<double> keys_;        // ascending
+  std::vector<double> norms_;       // Euclidean norm of each by_key_ column (rounding slack)
+  std::vector<int> index_by_key_;   // column of points_ of each by_key_ column
   // Scratch of k_nearest: one object must not be queried from two threads at once.
-  mutable Eigen::VectorXd d2_;
+  mutable std::vector<double> kept_d2_;
   mutable std::vector<int> order_;
 };
 

@@ -101,15 +101,15 @@ VotingModel fit_voting(const std::vector<TrainingGrasp>& grasps, const VotingPar
 namespace {
 
 // The votes of one observation; returns how many were cast.
-std::size_t vote(const VotingModel& model, const Observation& o, const Se2& to_common, std::vector<Neighbor>& nn,
-                 Se2Kde& votes) {
+std::size_t vote(const VotingModel& model, const Observation& o, const Se2& to_common, double weight,
+                 std::vector<Neighbor>& nn, Se2Kde& votes) {
   const VotingParams& p = model.params;
   model.appearances.k_nearest(o.appearance_kpa, p.neighbors, nn);
   const Se2 frame = to_common * patch_frame(o, p.use_patch_orientation);
   for (const auto& m : nn) {
     const Se2 rel{model.rel_position_m(0, m.index), model.rel_position_m(1, m.index),
                   model.rel_theta[static_cast<std::size_t>(m.index)]};
-    votes.add(frame * rel, 1.0 / (m.distance + p.epsilon_kpa));
+    votes.add(frame * rel, weight / (m.distance + p.epsilon_kpa));
   }
   return nn.size();
 }
@@ -124,7 +124,7 @@ void cast_votes(const VotingModel& model, const std::vector<Observation>& observ
                 const Se2& to_common, Se2Kde& votes) {
   std::vector<Neighbor> nn;
   nn.reserve(static_cast<std::size_t>(model.params.neighbors));
-  for (const auto& o : observations) vote(model, o, to_common, nn, votes);
+  for (const auto& o : observations) vote(model, o, to_common, 1.0, nn, votes);
 }
 
 PoseEstimate infer_voting(const VotingModel& model, const std::vector<ObservedGrasp>& grasps) {
@@ -148,7 +148,7 @@ PoseEstimate infer_voting(const VotingModel& model, const std::vector<ObservedGr
         ++site;
       }
       if (site == static_cast<int>(site_positions.size())) site_positions.push_back(at);
-      site_of_vote.insert(site_of_vote.end(), vote(model, o, g.to_common, nn, votes), site);
+      site_of_vote.insert(site_of_vote.end(), vote(model, o, g.to_common, g.weight, nn, votes), site);
     }
   }
   est.vote_count = static_cast<int>(votes.size());

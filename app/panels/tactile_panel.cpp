@@ -65,6 +65,7 @@ class TactilePanel final : public Panel {
                           ImVec2(o.x + float(r.x1) - 0.5f, o.y + float(r.y1) - 0.5f),
                           to_imgui(render::colormap(kpa, scale)));
       }
+      draw_shear(*f, layout, geo, pad, o, dl);
       // The other pad's outline, to show the half-cell shift.
       for (int other = 0; other < pads; ++other) {
         if (other == pad) continue;
@@ -82,6 +83,7 @@ class TactilePanel final : public Panel {
           ImGui::Text("pad %d, row %d, column %d", pad, *cell / pl.cols, *cell % pl.cols);
           ImGui::Text("%.2f kPa", f->pressure.pressure_kpa[idx]);
           if (f->adc.size() > idx) ImGui::Text("ADC %d counts", f->adc[idx]);
+          if (f->shear_n.cols() > idx) ImGui::Text("shear x %+.3f N, y %+.3f N", f->shear_n(0, idx), f->shear_n(1, idx));
           ImGui::Text("cell centre x %.0f mm, y %.0f mm (hand plane)", 1000.0 * pl.cell_centers_m(0, *cell),
                       1000.0 * pl.cell_centers_m(1, *cell));
           ImGui::EndTooltip();
@@ -119,6 +121,10 @@ class TactilePanel final : public Panel {
     const double total = m.total_force_n(*f);
     ImGui::Text("t %.2f s   opening %.1f mm", f->t, 1000.0 * f->opening_m);
     ImGui::Text("normal force %.2f N sensed (truth %.2f + %.2f N)", total, f->normal_force_n[0], f->normal_force_n[1]);
+    if (f->shear_n.cols() > 0) {
+      ImGui::Text("shear (arrows) pad 0 %+.2f %+.2f N, pad 1 %+.2f %+.2f N", f->friction_force_n[0].x(), f->friction_force_n[0].y(),
+                  f->friction_force_n[1].x(), f->friction_force_n[1].y());
+    }
     ImGui::Text("accel jaw 0  %+.2f %+.2f %+.2f g", f->accel_g[0].x(), f->accel_g[0].y(), f->accel_g[0].z());
     ImGui::Text("accel jaw 1  %+.2f %+.2f %+.2f g", f->accel_g[1].x(), f->accel_g[1].y(), f->accel_g[1].z());
     ImGui::Text("tool/gripper on the surface %.1f N", m.latest_surface_contact_n());
@@ -134,6 +140,33 @@ class TactilePanel final : public Panel {
   }
 
  private:
+  // Shear channels as arrows from the cell centres (hand-plane x right, y down, as the maps); the
+  // largest arrow of the frame is 0.9 of a cell, the pad's friction force is printed below.
+  static void draw_shear(const sensors::TactileFrame& f, const SensorLayout& layout, const HeatmapLayout& geo, int pad,
+                         ImVec2 o, ImDrawList* dl) {
+    if (f.shear_n.cols() != layout.total_cells()) return;
+    const int off = layout.pad_offset(pad);
+    const int n = layout.pads[pad].cells();
+    const double biggest = f.shear_n.middleCols(off, n).colwise().norm().maxCoeff();
+    if (biggest <= 1e-9) return;
+    const CellRect c0 = geo.cell(pad, 0);
+    const double cell_px = std::min(c0.x1 - c0.x0, c0.y1 - c0.y0);
+    const double px_per_n = 0.9 * cell_px / biggest;
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector2d v = f.shear_n.col(off + k) * px_per_n;
+      if (v.norm() < 2.0) continue;
+      const CellRect r = geo.cell(pad, k);
+      const ImVec2 a(o.x + float(0.5 * (r.x0 + r.x1)), o.y + float(0.5 * (r.y0 + r.y1)));
+      const ImVec2 b(a.x + float(v.x()), a.y + float(v.y()));
+      const ImU32 col = IM_COL32(90, 220, 255, 230);
+      dl->AddLine(a, b, col, 1.5f);
+      const Eigen::Vector2d u = v.normalized() * std::min(6.0, 0.4 * v.norm());
+      const Eigen::Vector2d side(-u.y() * 0.6, u.x() * 0.6);
+      dl->AddTriangleFilled(b, ImVec2(b.x - float(u.x() + side.x()), b.y - float(u.y() + side.y())),
+                            ImVec2(b.x - float(u.x() - side.x()), b.y - float(u.y() - side.y())), col);
+    }
+  }
+
   // The localization panel's grasp: truth, estimate and second mode as the object's frame (a dot
   // at its origin, a line along its x axis: the handle direction) over both maps.
   static void draw_poses(Studio& s, const HeatmapLayout& geo, ImVec2 o, ImDrawList* dl) {

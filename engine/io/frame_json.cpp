@@ -33,6 +33,19 @@ nlohmann::ordered_json frame_to_json(const sensors::TactileFrame& f, bool with_g
     }
     jp["pressure_kpa"] = kpa;
     jp["adc"] = adc;
+    if (f.shear_n.cols() == layout.total_cells()) {
+      J shear = J::array();
+      for (int r = 0; r < pad.rows; ++r) {
+        J sr = J::array();
+        for (int c = 0; c < pad.cols; ++c) {
+          const int k = off + r * pad.cols + c;
+          sr.push_back({f.shear_n(0, k), f.shear_n(1, k)});
+        }
+        shear.push_back(sr);
+      }
+      jp["shear_n"] = shear;
+      jp["friction_force_n"] = {f.friction_force_n[p].x(), f.friction_force_n[p].y()};
+    }
     if (with_geometry) jp["cell_centers_cm"] = centers;
     out["pads"].push_back(jp);
   }

@@ -78,6 +78,23 @@ FrameChoice frame_choice_from_name(const std::string& name) {
   throw InputError("frames '" + name + "' is not allowed; choose last|mean|fuse");
 }
 
+std::string frame_phase_name(FramePhase p) {
+  switch (p) {
+    case FramePhase::kClosing: return "closing";
+    case FramePhase::kSettling: return "settling";
+    case FramePhase::kRest: return "rest";
+    case FramePhase::kLift: return "lift";
+  }
+  return "?";
+}
+
+FramePhase frame_phase_from_name(const std::string& name) {
+  for (FramePhase p : {FramePhase::kClosing, FramePhase::kSettling, FramePhase::kRest, FramePhase::kLift}) {
+    if (name == frame_phase_name(p)) return p;
+  }
+  throw InputError("unknown frame phase '" + name + "'; choose closing|settling|rest|lift");
+}
+
 namespace {
 
 bool same_pose(const std::optional<scene::InHandPose>& a, const std::optional<scene::InHandPose>& b) {
@@ -113,20 +130,31 @@ std::vector<GraspStage> grasp_stages(const GraspRecord& grasp) {
   return stages;
 }
 
+std::vector<int> stage_rest_frames(const GraspRecord& grasp, const GraspStage& stage) {
+  std::vector<int> rest;
+  for (int f : stage.frames) {
+    if (grasp.frames[static_cast<std::size_t>(f)].phase == FramePhase::kRest) rest.push_back(f);
+  }
+  return rest.empty() ? stage.frames : rest;
+}
+
 TactileImage stage_image(const GraspRecord& grasp, const GraspStage& stage) {
   if (stage.frames.empty()) throw InputError("grasp " + std::to_string(grasp.index) + ": a stage without frames");
-  TactileImage mean = grasp.frames[static_cast<std::size_t>(stage.frames.front())].pressure;
-  for (std::size_t k = 1; k < stage.frames.size(); ++k) {
-    mean.pressure_kpa += grasp.frames[static_cast<std::size_t>(stage.frames[k])].pressure.pressure_kpa;
+  const std::vector<int> used = stage_rest_frames(grasp, stage);
+  TactileImage mean = grasp.frames[static_cast<std::size_t>(used.front())].pressure;
+  for (std::size_t k = 1; k < used.size(); ++k) {
+    mean.pressure_kpa += grasp.frames[static_cast<std::size_t>(used[k])].pressure.pressure_kpa;
   }
-  mean.pressure_kpa /= static_cast<double>(stage.frames.size());
+  mean.pressure_kpa /= static_cast<double>(used.size());
   return mean;
 }
 
 TactileImage grasp_image(const GraspRecord& grasp, FrameChoice choice) {
   if (grasp.frames.empty()) throw InputError("grasp " + std::to_string(grasp.index) + " has no tactile frame");
   const GraspStage first = grasp_stages(grasp).front();
-  if (choice == FrameChoice::kLast) return grasp.frames[static_cast<std::size_t>(first.frames.back())].pressure;
+  if (choice == FrameChoice::kLast) {
+    return grasp.frames[static_cast<std::size_t>(stage_rest_frames(grasp, first).back())].pressure;
+  }
   return stage_image(grasp, first);
 }
 
@@ -169,8 +197,11 @@ void validate_grasp_dataset(const GraspDataset& d) {
           throw InputError(af + ": hand_pose or true_pose is not finite");
         }
       }
-      if (fr.true_pose && !fr.hand_pose) {
-        throw InputError(af + ": true_pose without hand_pose; frames of the grasp's own hand plane use the grasp's true_pose");
+      if (fr.true_pose && !fr.hand_pose && fr.phase == FramePhase::kRest) {
+        throw InputError(af + ": true_pose without hand_pose on a rest frame; rest frames of the grasp's own hand plane use the grasp's true_pose");
+      }
+      if (fr.hand_pose && fr.phase != FramePhase::kRest) {
+        throw InputError(af + ": a " + frame_phase_name(fr.phase) + " frame with a hand_pose; exploratory frames are at rest");
       }
       if (!fr.pressure.layout || fr.pressure.pressure_kpa.size() != d.layout->total_cells()) {
         throw InputError(af + ": expected " + std::to_string(d.layout->total_cells()) + " pressure values");
@@ -208,6 +239,7 @@ std::string format_grasp_dataset(const GraspDataset& d) {
       Json fj = {{"t", f.t_s}, {"pressure_kpa", image_to_json(*img.layout, img.pressure_kpa.data())}};
       if (f.hand_pose) fj["hand_pose"] = pose_json(*f.hand_pose);
       if (f.true_pose) fj["true_pose"] = pose_json(*f.true_pose);
+      if (f.phase != FramePhase::kRest) fj["phase"] = frame_phase_name(f.phase);
       frames.push_back(std::move(fj));
     }
     line["frames"] = std::move(frames);
@@ -289,7 +321,7 @@ GraspDataset parse_grasp_dataset(const std::string& text, const std::string& sou
     }
     for (std::size_t f = 0; f < frames.size(); ++f) {
       const std::string at = where + ": frames[" + std::to_string(f) + "]";
-      jf::require_known_keys(frames[f], {"t", "pressure_kpa", "hand_pose", "true_pose"}, at);
+      jf::require_known_keys(frames[f], {"t", "pressure_kpa", "hand_pose", "true_pose", "phase"}, at);
       GraspFrame fr;
       fr.t_s = jf::finite_number(jf::member(frames[f], "t", at), at + ".t");
       if (frames[f].contains("hand_pose")) fr.hand_pose = read_pose(frames[f]["hand_pose"], at + ".hand_pose");
@@ -297,8 +329,20 @@ GraspDataset parse_grasp_dataset(const std::string& text, const std::string& sou
       if (f == 0 && fr.hand_pose) {
         throw InputError(at + ".hand_pose: not allowed on the first frame (it defines the grasp's hand plane)");
       }
-      if (fr.true_pose && !fr.hand_pose) {
-        throw InputError(at + ".true_pose: only with a hand_pose (frames of the grasp's own hand plane use the grasp's true_pose)");
+      if (frames[f].contains("phase")) {
+        const Json& ph = frames[f]["phase"];
+        if (!ph.is_string()) throw InputError(at + ".phase: expected one of \"closing\", \"settling\", \"rest\", \"lift\"");
+        try {
+          fr.phase = frame_phase_from_name(ph.get<std::string>());
+        } catch (const InputError& e) {
+          throw InputError(at + ".phase: " + e.what());
+        }
+      }
+      if (fr.true_pose && !fr.hand_pose && fr.phase == FramePhase::kRest) {
+        throw InputError(at + ".true_pose: only with a hand_pose or on a closing, settling or lift frame (rest frames of the grasp's own hand plane use the grasp's true_pose)");
+      }
+      if (fr.hand_pose && fr.phase != FramePhase::kRest) {
+        throw InputError(at + ".phase: '" + frame_phase_name(fr.phase) + "' with a hand_pose; exploratory frames are at rest");
       }
       const Json& pads = jf::member(frames[f], "pressure_kpa", at);
       const int pad_count = d.layout->pad_count();

@@ -12,7 +12,7 @@
 //   then one line per grasp:
 //     {"index": 0, "true_pose": {"x_cm": .., "y_cm": .., "angle_deg": ..} | null,
 //      "frames": [{"t": 0.52, "pressure_kpa": [pad 0 rows x cols, pad 1 rows x cols, ...],
-//                  "hand_pose": {..}, "true_pose": {..}}, ...],     (the last two optional)
+//                  "hand_pose": {..}, "true_pose": {..}, "phase": "rest"}, ...],  (the last three optional)
 //      "info": {"NAME": number, ...}}                             (info optional)
 //
 // Cell centres are in the hand plane (x along the pad columns, y along the rows towards the
@@ -34,6 +34,14 @@ namespace tactus::io {
 inline constexpr const char* kGraspDatasetFormat = "tactus.grasp-dataset";
 inline constexpr int kGraspDatasetVersion = 1;
 
+// When in the grasp a frame was taken (file key "phase", optional; absent = rest): while the
+// jaws close on the object (closing), while it settles under gravity in the closed grip
+// (settling), at rest after settling (rest: the frames of the thesis's protocol), and while the
+// hand lifts a few millimetres and holds (lift). `grasps --phases` records all four.
+enum class FramePhase { kClosing, kSettling, kRest, kLift };
+std::string frame_phase_name(FramePhase p);                 // "closing", "settling", "rest", "lift"
+FramePhase frame_phase_from_name(const std::string& name);  // throws InputError naming the choices
+
 struct GraspFrame {
   double t_s = 0.0;        // time stamp of the frame (file key "t")
   TactileImage pressure;   // layout must match the dataset's
@@ -43,7 +51,10 @@ struct GraspFrame {
   std::optional<scene::InHandPose> hand_pose;
   // The object's true pose in this frame's hand plane when it differs from the grasp's
   // true_pose (which is the pose at the first frame); absent = the grasp's true_pose.
+  // Frames of a phase other than rest may carry it without a hand_pose (the object moves while
+  // the jaws close, while it settles and when the hand lifts).
   std::optional<scene::InHandPose> true_pose;
+  FramePhase phase = FramePhase::kRest;
 };
 
 struct GraspRecord {
@@ -73,7 +84,8 @@ std::string frame_choice_name(FrameChoice c);                // "last", "mean", 
 FrameChoice frame_choice_from_name(const std::string& name);  // throws InputError naming the choices
 // kLast / kMean: the last or mean frame of the frames without a hand_pose (the thesis's grasp;
 // exploratory frames are ignored, so the single-frame protocol is the same on files with them).
-// kFuse: the mean of the frames without a hand_pose.
+// kFuse: the mean of the frames without a hand_pose. Only rest frames count when the stage has
+// any (closing, settling and lift frames are never the thesis's image).
 TactileImage grasp_image(const GraspRecord& grasp, FrameChoice choice);
 
 // Consecutive frames of one hand plane: frames without a hand_pose form the first stage, and
@@ -85,7 +97,9 @@ struct GraspStage {
   std::vector<int> frames;                     // indices into GraspRecord::frames
 };
 std::vector<GraspStage> grasp_stages(const GraspRecord& grasp);
-// Mean pressure image of the frames of a stage.
+// The rest frames of a stage (all of its frames when none is at rest).
+std::vector<int> stage_rest_frames(const GraspRecord& grasp, const GraspStage& stage);
+// Mean pressure image of the rest frames of a stage (of all its frames when none is at rest).
 TactileImage stage_image(const GraspRecord& grasp, const GraspStage& stage);
 
 // Checks a dataset before writing: layout, unique indices, at least one frame per grasp with the

@@ -14,6 +14,10 @@ struct HeatmapStyle {
   int pixels_per_cm = 24;
   bool values = true;        // print each cell's value
   std::string title;
+  // For maps that are not pressures (e.g. the per-taxel gains of `sensor fit --report`).
+  std::string unit = "kPa";
+  double min_value = 0.0;            // colour scale bottom
+  std::string value_format = "%.0f"; // printf format of the cell values and scale labels
 };
 
 // Encodes the heat maps (PNG bytes).

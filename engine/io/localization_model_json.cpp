@@ -171,7 +171,16 @@ Json localization_model_to_json(const LocalizationModelFile& f) {
   doc["object"] = f.object;
   doc["symmetry_deg"] = f.symmetry_deg;
   doc["features"] = {{"threshold_kpa", f.features.threshold_kpa}, {"frames", frame_choice_name(f.frames)}};
+  if (f.frames == FrameChoice::kFuse) {
+    Json phases = Json::array();
+    for (const FramePhase p : f.fuse_phases) phases.push_back(frame_phase_name(p));
+    doc["features"]["fuse_phases"] = std::move(phases);
+  }
   doc["trained_on"] = {{"file", f.trained_on_file}, {"grasps", f.trained_on_grasps}};
+  if (f.spread_scale) {
+    const SpreadScaleRecord& s = *f.spread_scale;
+    doc["spread_scale"] = {{"position", s.position}, {"angle", s.angle}, {"trials", s.trials}, {"folds", s.folds}};
+  }
   Json data;
   if (const auto* v = std::get_if<loc::VotingModel>(&f.model)) {
     doc["params"] = voting_params_json(v->params);
@@ -225,6 +234,32 @@ LocalizationModelFile localization_model_from_json(const Json& doc, const std::s
     f.frames = frame_choice_from_name(frames);
   } catch (const InputError& e) {
     throw InputError(fw + ".frames: " + e.what());
+  }
+  if (f.frames == FrameChoice::kFuse && features.contains("fuse_phases")) {
+    const std::string at = fw + ".fuse_phases";
+    const Json& list = features.at("fuse_phases");
+    if (!list.is_array() || list.empty()) throw InputError(at + ": expected a non-empty list of phase names");
+    f.fuse_phases.clear();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string item = at + "[" + std::to_string(i) + "]";
+      const std::string name = jf::text(list[i], item);
+      try {
+        f.fuse_phases.push_back(frame_phase_from_name(name));
+      } catch (const InputError& e) {
+        throw InputError(item + ": " + e.what());
+      }
+    }
+  }
+  if (doc.contains("spread_scale")) {
+    const std::string sw = source + ": spread_scale";
+    const Json& sc = doc.at("spread_scale");
+    if (!sc.is_object()) throw InputError(sw + ": expected an object {position, angle, trials, folds}");
+    SpreadScaleRecord r;
+    r.position = positive(sc, "position", sw);
+    r.angle = positive(sc, "angle", sw);
+    r.trials = int_in(sc, "trials", 0, 100000000, sw);
+    r.folds = int_in(sc, "folds", 0, 100, sw);
+    f.spread_scale = r;
   }
   const std::string tw = source + ": trained_on";
   const Json& trained = jf::member(doc, "trained_on", source);

@@ -76,6 +76,14 @@ std::string format_recording_frame(const SensorLayout& layout, const RecordedFra
   j["normal_force_n"] = {s.normal_force_n[0], s.normal_force_n[1]};
   j["pressure_kpa"] = image_to_json(layout, s.pressure.pressure_kpa.data());
   if (s.adc.size() == layout.total_cells()) j["adc"] = image_to_json(layout, s.adc.data());
+  if (s.shear_n.cols() == layout.total_cells()) {
+    // Shear channels (sensors with shear): per-cell tangential force, hand-plane x and y.
+    const Eigen::VectorXd sx = s.shear_n.row(0).transpose(), sy = s.shear_n.row(1).transpose();
+    j["shear_x_n"] = image_to_json(layout, sx.data());
+    j["shear_y_n"] = image_to_json(layout, sy.data());
+    j["friction_force_n"] = {{s.friction_force_n[0].x(), s.friction_force_n[0].y()},
+                             {s.friction_force_n[1].x(), s.friction_force_n[1].y()}};
+  }
   return j.dump() + "\n";
 }
 
@@ -300,6 +308,18 @@ Recording parse_recording(const std::string& text, const std::string& source) {
         }
       }
       f.sensors.adc = adc.cast<int>();
+    }
+    if (j.contains("shear_x_n") || j.contains("shear_y_n")) {
+      Eigen::VectorXd sx, sy;
+      image_from_json(jf::member(j, "shear_x_n", where), layout, where + ": field 'shear_x_n'", sx);
+      image_from_json(jf::member(j, "shear_y_n", where), layout, where + ": field 'shear_y_n'", sy);
+      f.sensors.shear_n.resize(2, sx.size());
+      f.sensors.shear_n.row(0) = sx.transpose();
+      f.sensors.shear_n.row(1) = sy.transpose();
+      if (j.contains("friction_force_n")) {
+        const Eigen::MatrixXd ff = jf::matrix(j["friction_force_n"], where + ": field 'friction_force_n'", 2, 2);
+        f.sensors.friction_force_n = {Eigen::Vector2d(ff.row(0).transpose()), Eigen::Vector2d(ff.row(1).transpose())};
+      }
     }
     rec.frames.push_back(std::move(f));
   }

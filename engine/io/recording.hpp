@@ -12,7 +12,9 @@
 //           {"t": s, "hand": {"position_m": [x,y,z], "quaternion_xyzw": [..]}, "target": {...},
 //            "object_in_hand": {"x_cm", "y_cm", "angle_deg"} | null, "opening_m": m,
 //            "accel_g": [[x,y,z], [x,y,z]], "normal_force_n": [f0, f1],
-//            "pressure_kpa": [pad 0 rows x cols, pad 1 ...], "adc": [...]}
+//            "pressure_kpa": [pad 0 rows x cols, pad 1 ...], "adc": [...],
+//            only for sensors with shear channels (docs/sensors.md):
+//            "shear_x_n": [...], "shear_y_n": [...] (same shape), "friction_force_n": [[x, y], [x, y]]}
 //   last line (version 2 on): {"end": {"frames": N, "duration_s": S, "reason": "finished" | "stopped" | "error: ..."}}
 // A last line cut short by a kill is ignored by the reader (and reported as `truncated`). Without
 // the closing line a version 2 recording was killed (or lost its end); version 1 files never had one.

@@ -1,9 +1,14 @@
 #include "engine/io/tactile_csv.hpp"
 
+#include <cmath>
+#include <sstream>
+
 #include <algorithm>
 #include <charconv>
 #include <map>
 #include <optional>
+#include <stdexcept>
+#include <string_view>
 #include <tuple>
 
 #include "algorithms/common/error.hpp"
@@ -14,6 +19,8 @@ namespace tactus::io {
 
 namespace {
 
+constexpr const char* kShearXPrefix = "shear_x_";
+constexpr const char* kShearYPrefix = "shear_y_";
 constexpr double kDefaultPitchM = 0.020;     // the thesis's 20 mm cells
 constexpr double kDefaultPadShiftM = 0.010;  // neighbouring pads half a cell apart along x
 
@@ -79,6 +86,10 @@ std::string cell_column_name(int pad, int row, int col) {
   return "p" + std::to_string(pad) + "_r" + std::to_string(row) + "_c" + std::to_string(col);
 }
 
+std::string shear_column_name(char axis, int pad, int row, int col) {
+  return std::string("shear_") + axis + "_" + cell_column_name(pad, row, col);
+}
+
 std::vector<std::string> tactile_csv_header(const SensorLayout& layout) {
   std::vector<std::string> header{"t"};
   for (int p = 0; p < layout.pad_count(); ++p) {
@@ -104,6 +115,55 @@ std::shared_ptr<const SensorLayout> default_layout(const std::vector<std::pair<i
   return layout;
 }
 
+namespace {
+
+constexpr const char* kCentresComment = "# cell_centers_cm p";
+
+// The default layout of `shapes`, with the cell centres of every pad that has a line
+// "# cell_centers_cm p{pad}: x0 y0 x1 y1 ..." (hand plane, cm; written by format_tactile_csv for
+// layouts that are not the default, e.g. a 16 x 16 sensor or a taxel list).
+std::shared_ptr<const SensorLayout> layout_from_comments(const std::string& text, const std::string& source,
+                                                         const std::vector<std::pair<int, int>>& shapes) {
+  auto def = default_layout(shapes);
+  if (text.find(kCentresComment) == std::string::npos) return def;
+  auto layout = std::make_shared<SensorLayout>(*def);
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.rfind(kCentresComment, 0) != 0) continue;
+    const auto fail = [&](const std::string& what) { return InputError(source + ":" + std::to_string(line_no) + ": " + what); };
+    std::istringstream rest(line.substr(std::string(kCentresComment).size()));
+    int pad = -1;
+    char colon = 0;
+    if (!(rest >> pad >> colon) || colon != ':' || pad < 0) throw fail("expected '# cell_centers_cm p{pad}: x0 y0 x1 y1 ...'");
+    if (pad >= layout->pad_count()) throw fail("cell centres of pad " + std::to_string(pad) + ", but the header has " + std::to_string(layout->pad_count()) + " pads");
+    PadLayout& pl = layout->pads[static_cast<std::size_t>(pad)];
+    std::vector<double> v;
+    std::string token;
+    while (rest >> token) {
+      std::size_t used = 0;
+      double x = 0;
+      try {
+        x = std::stod(token, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != token.size() || !std::isfinite(x)) throw fail("'" + token + "' is not a number");
+      v.push_back(0.01 * x);
+    }
+    if (static_cast<int>(v.size()) != 2 * pl.cells()) {
+      throw fail(std::to_string(v.size()) + " numbers for pad " + std::to_string(pad) + ", expected " + std::to_string(2 * pl.cells()) +
+                 " (x and y of its " + std::to_string(pl.cells()) + " cells)");
+    }
+    for (int k = 0; k < pl.cells(); ++k) pl.cell_centers_m.col(k) = Eigen::Vector2d(v[2 * k], v[2 * k + 1]);
+  }
+  return layout;
+}
+
+}  // namespace
+
 TactileCsv parse_tactile_csv(const std::string& text, const std::string& source,
                              std::shared_ptr<const SensorLayout> layout) {
   const CsvTable table = parse_csv(text, source);
@@ -117,12 +177,25 @@ TactileCsv parse_tactile_csv(const std::string& text, const std::string& source,
   std::optional<std::size_t> time_col;
   std::map<std::tuple<int, int, int>, std::size_t> cell_cols;
   std::map<int, std::pair<int, int>> pad_extent;  // pad -> (max row + 1, max col + 1)
+  std::map<std::tuple<char, int, int, int>, std::size_t> shear_cols;  // (axis, pad, row, col) -> column
   TactileCsv out;
   for (std::size_t i = 0; i < table.header.size(); ++i) {
     const std::string& name = table.header[i];
     if (name == "t") {
       if (time_col) throw header_error(i, "column 't' appears twice");
       time_col = i;
+      continue;
+    }
+    if (name.rfind(kShearXPrefix, 0) == 0 || name.rfind(kShearYPrefix, 0) == 0) {
+      const char axis = name[6];
+      const auto cell = parse_cell_name(std::string_view(name).substr(8));
+      if (!cell) {
+        throw header_error(i, "column '" + name + "' is not a shear column; expected shear_x_p{pad}_r{row}_c{col} or "
+                              "shear_y_p{pad}_r{row}_c{col}, e.g. shear_x_p0_r3_c5");
+      }
+      if (!shear_cols.emplace(std::tuple{axis, cell->pad, cell->row, cell->col}, i).second) {
+        throw header_error(i, "column '" + name + "' appears twice");
+      }
       continue;
     }
     if (!looks_like_cell(name)) {
@@ -182,7 +255,7 @@ TactileCsv parse_tactile_csv(const std::string& text, const std::string& source,
                                 " cells, which is not the layout expected here");
     }
   } else {
-    layout = default_layout(shapes);
+    layout = layout_from_comments(text, source, shapes);
   }
 
   // Rows: times in order, values into image order.
@@ -209,6 +282,33 @@ TactileCsv parse_tactile_csv(const std::string& text, const std::string& source,
   for (Eigen::Index k = 0; k < frames.rows(); ++k) {
     frames.row(k) = table.values.col(source_col[static_cast<std::size_t>(k)]).transpose();
   }
+  if (!shear_cols.empty()) {
+    // Shear is all or nothing: both axes of every cell, and no cell the pressures do not have.
+    ShearSeries shear{Eigen::MatrixXd(frames.rows(), n), Eigen::MatrixXd(frames.rows(), n)};
+    Eigen::Index k = 0;
+    for (int p = 0; p < layout->pad_count(); ++p) {
+      const PadLayout& pl = layout->pads[static_cast<std::size_t>(p)];
+      for (int r = 0; r < pl.rows; ++r) {
+        for (int c = 0; c < pl.cols; ++c, ++k) {
+          for (const char axis : {'x', 'y'}) {
+            const auto it = shear_cols.find({axis, p, r, c});
+            if (it == shear_cols.end()) {
+              throw header_error(0, "the file has shear columns, but column '" + shear_column_name(axis, p, r, c) +
+                                        "' is missing; shear needs shear_x_ and shear_y_ columns for every cell");
+            }
+            (axis == 'x' ? shear.x_n : shear.y_n).row(k) =
+                table.values.col(static_cast<Eigen::Index>(it->second)).transpose();
+            shear_cols.erase(it);
+          }
+        }
+      }
+    }
+    if (!shear_cols.empty()) {
+      const std::size_t col = shear_cols.begin()->second;
+      throw header_error(col, "column '" + table.header[col] + "' is the shear of a cell that has no pressure column");
+    }
+    out.shear = std::move(shear);
+  }
   out.series = TactileSeries(layout, std::move(t), std::move(frames));
   return out;
 }
@@ -217,15 +317,52 @@ TactileCsv read_tactile_csv(const std::filesystem::path& path, std::shared_ptr<c
   return parse_tactile_csv(read_file(path), path.string(), std::move(layout));
 }
 
-std::string format_tactile_csv(const TactileSeries& series) {
-  Eigen::MatrixXd values(series.size(), series.cells() + 1);
+std::string format_tactile_csv(const TactileSeries& series, const ShearSeries* shear) {
+  const Eigen::Index cells = series.cells();
+  if (shear && (shear->x_n.rows() != cells || shear->y_n.rows() != cells || shear->x_n.cols() != series.size() ||
+                shear->y_n.cols() != series.size())) {
+    throw std::invalid_argument("format_tactile_csv: shear of " + std::to_string(shear->x_n.rows()) + " x " +
+                                std::to_string(shear->x_n.cols()) + " for " + std::to_string(cells) + " cells x " +
+                                std::to_string(series.size()) + " frames");
+  }
+  Eigen::MatrixXd values(series.size(), (shear ? 3 : 1) * cells + 1);
   values.col(0) = series.t_s;
-  values.rightCols(series.cells()) = series.frames.transpose();
-  return format_csv(tactile_csv_header(*series.layout), values);
+  values.middleCols(1, cells) = series.frames.transpose();
+  if (shear) {
+    values.middleCols(1 + cells, cells) = shear->x_n.transpose();
+    values.middleCols(1 + 2 * cells, cells) = shear->y_n.transpose();
+  }
+  // Geometry that the header cannot imply (anything but default_layout) goes into comment lines.
+  const SensorLayout& layout = *series.layout;
+  std::vector<std::pair<int, int>> shapes;
+  for (const auto& pad : layout.pads) shapes.emplace_back(pad.rows, pad.cols);
+  const auto def = default_layout(shapes);
+  std::string comments;
+  for (int p = 0; p < layout.pad_count(); ++p) {
+    const auto& pad = layout.pads[static_cast<std::size_t>(p)];
+    if (pad.cell_centers_m == def->pads[static_cast<std::size_t>(p)].cell_centers_m) continue;
+    comments += kCentresComment + std::to_string(p) + ":";
+    for (int k = 0; k < pad.cells(); ++k) {
+      comments += " " + format_number(100.0 * pad.cell_centers_m(0, k)) + " " + format_number(100.0 * pad.cell_centers_m(1, k));
+    }
+    comments += "\n";
+  }
+  std::vector<std::string> header = tactile_csv_header(layout);
+  if (shear) {
+    for (const char axis : {'x', 'y'}) {
+      for (int p = 0; p < layout.pad_count(); ++p) {
+        const PadLayout& pl = layout.pads[static_cast<std::size_t>(p)];
+        for (int r = 0; r < pl.rows; ++r) {
+          for (int c = 0; c < pl.cols; ++c) header.push_back(shear_column_name(axis, p, r, c));
+        }
+      }
+    }
+  }
+  return comments + format_csv(header, values);
 }
 
-void write_tactile_csv(const std::filesystem::path& path, const TactileSeries& series) {
-  write_file_atomic(path, format_tactile_csv(series));
+void write_tactile_csv(const std::filesystem::path& path, const TactileSeries& series, const ShearSeries* shear) {
+  write_file_atomic(path, format_tactile_csv(series, shear));
 }
 
 }  // namespace tactus::io

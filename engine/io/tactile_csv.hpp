@@ -18,9 +18,20 @@
 // default_layout(): square 20 mm cells, pad p centred at x = (p - (P-1)/2) * 10 mm, y = 0, columns
 // along hand-plane x and rows along y -- for two 8 x 8 pads exactly SensorLayout::thesis_default().
 //
+// Other geometry (a 16 x 16 sensor, a taxel list, calibrated centres) travels in comment lines
+// before the header, one per pad, which format_tactile_csv writes and the parser reads when no
+// layout is passed in:
+//   # cell_centers_cm p0: x0 y0 x1 y1 ...      (hand plane, cm, cells in image order)
+//
+// Shear channels (sensors with [shear] enabled, docs/sensors.md) follow the pressures as columns
+// `shear_x_p{pad}_r{row}_c{col}` and `shear_y_p{pad}_r{row}_c{col}`: each taxel's tangential
+// force, hand-plane x and y, newtons. A file has both for every cell or none (readers that do not
+// know them list them as ignored columns); a file without them reads and writes as before.
+//
 // Errors are InputError "FILE:LINE:COLUMN: ..." (1-based; the column also by name).
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,13 +40,21 @@
 
 namespace tactus::io {
 
-struct TactileCsv {
-  TactileSeries series;                      // layout, times t_s, frames (cells x n)
-  std::vector<std::string> ignored_columns;  // header names that are not t or cells
+// Per-taxel shear of a series: cells x frames each, hand-plane x and y, newtons.
+struct ShearSeries {
+  Eigen::MatrixXd x_n;
+  Eigen::MatrixXd y_n;
 };
 
-// Column name of a cell: "p0_r3_c5".
+struct TactileCsv {
+  TactileSeries series;                      // layout, times t_s, frames (cells x n)
+  std::vector<std::string> ignored_columns;  // header names that are not t, cells or shear
+  std::optional<ShearSeries> shear;          // the shear columns, when the file has them
+};
+
+// Column name of a cell: "p0_r3_c5"; of its shear: "shear_x_p0_r3_c5", "shear_y_p0_r3_c5".
 std::string cell_column_name(int pad, int row, int col);
+std::string shear_column_name(char axis, int pad, int row, int col);
 // "t" and every cell column of `layout` in image order (pad, row, col).
 std::vector<std::string> tactile_csv_header(const SensorLayout& layout);
 
@@ -49,7 +68,10 @@ TactileCsv read_tactile_csv(const std::filesystem::path& path,
                             std::shared_ptr<const SensorLayout> layout = nullptr);
 
 // Header and frames, numbers in shortest round-trip form (reading back gives the same doubles).
-std::string format_tactile_csv(const TactileSeries& series);
-void write_tactile_csv(const std::filesystem::path& path, const TactileSeries& series);  // atomic
+// With `shear` (cells x frames each), its columns follow the pressures; without, the bytes are
+// those of a file without shear.
+std::string format_tactile_csv(const TactileSeries& series, const ShearSeries* shear = nullptr);
+void write_tactile_csv(const std::filesystem::path& path, const TactileSeries& series,
+                       const ShearSeries* shear = nullptr);  // atomic
 
 }  // namespace tactus::io

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include "engine/scene/mesh_surface.hpp"
+
 namespace tactus::render {
 
 namespace {
@@ -196,7 +198,34 @@ MeshData convex_hull_mesh(const std::vector<Eigen::Vector3d>& points) {
   return m;
 }
 
+namespace {
+
+// A mesh part's original triangles, flat shaded (the owner piece draws them; the other pieces are
+// collision only and draw nothing).
+MeshData surface_mesh(const scene::ObjectPart& part) {
+  MeshData m;
+  if (!part.mesh_owner || !part.mesh->surface) return m;
+  const scene::TriangleMesh& tm = part.mesh->surface->mesh();
+  const Vector3d& offset = part.mesh->surface_offset_m;  // the triangles' frame in the part's
+  for (const auto& t : tm.triangles) {
+    const Vector3d a = tm.vertices[t[0]] + offset;
+    const Vector3d b = tm.vertices[t[1]] + offset;
+    const Vector3d c = tm.vertices[t[2]] + offset;
+    const Vector3f n = (b - a).cross(c - a).normalized().cast<float>();
+    const auto base = static_cast<std::uint32_t>(m.positions.size());
+    for (const Vector3d* p : {&a, &b, &c}) {
+      m.positions.push_back(p->cast<float>());
+      m.normals.push_back(n);
+    }
+    m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
+  }
+  return m;
+}
+
+}  // namespace
+
 MeshData tessellate(const scene::ObjectPart& part, const TessellationOptions& options) {
+  if (part.mesh) return surface_mesh(part);
   const int seg = std::max(6, options.segments);
   const int rings = std::max(4, options.rings);
   switch (part.shape) {
@@ -215,6 +244,13 @@ MeshData tessellate(const scene::ObjectPart& part, const TessellationOptions& op
 }
 
 std::string geometry_key(const scene::ObjectPart& part) {
+  if (part.mesh) {
+    if (!part.mesh_owner || !part.mesh->surface) return "mesh-piece";
+    char hash[40];
+    std::snprintf(hash, sizeof hash, "mesh:%016llx@", static_cast<unsigned long long>(part.mesh->surface->content_hash()));
+    const Vector3d& o = part.mesh->surface_offset_m;
+    return hash + number_key(o.x()) + "," + number_key(o.y()) + "," + number_key(o.z());
+  }
   switch (part.shape) {
     case scene::PartShape::kBox:
       return "box:" + number_key(part.half_extents_m.x()) + "," + number_key(part.half_extents_m.y()) + "," +

@@ -35,17 +35,28 @@ Json covariance_cm_deg(const Eigen::Matrix3d& cov_si) {
   return rows;
 }
 
-// Fractions of the trials whose error lies inside the best mode's 1- and 2-sigma regions.
+// Fractions of the trials whose error lies inside the best mode's 1-, 2- and 3-sigma regions,
+// beside a Gaussian's.
 Json calibration_json(const tasks::UncertaintyCalibration& c) {
   auto frac = [&](int k) { return c.trials > 0 ? static_cast<double>(k) / c.trials : 0.0; };
+  const auto& g1 = tasks::kGaussianCoverage1d;
+  const auto& g2 = tasks::kGaussianCoverage2d;
   return {{"trials", c.trials},
-          {"x_within_1sd", frac(c.x_1sd)}, {"x_within_2sd", frac(c.x_2sd)},
-          {"y_within_1sd", frac(c.y_1sd)}, {"y_within_2sd", frac(c.y_2sd)},
+          {"x_within_1sd", frac(c.x_1sd)}, {"x_within_2sd", frac(c.x_2sd)}, {"x_within_3sd", frac(c.x_3sd)},
+          {"y_within_1sd", frac(c.y_1sd)}, {"y_within_2sd", frac(c.y_2sd)}, {"y_within_3sd", frac(c.y_3sd)},
           {"angle_within_1sd", frac(c.angle_1sd)}, {"angle_within_2sd", frac(c.angle_2sd)},
+          {"angle_within_3sd", frac(c.angle_3sd)},
           {"position_within_1sd", frac(c.position_1sd)}, {"position_within_2sd", frac(c.position_2sd)},
-          {"gaussian", {{"per_axis_1sd", 0.6827}, {"per_axis_2sd", 0.9545}, {"position_2d_1sd", 0.3935}, {"position_2d_2sd", 0.8647}}},
+          {"position_within_3sd", frac(c.position_3sd)},
+          {"gaussian", {{"per_axis_1sd", g1[0]}, {"per_axis_2sd", g1[1]}, {"per_axis_3sd", g1[2]},
+                        {"position_2d_1sd", g2[0]}, {"position_2d_2sd", g2[1]}, {"position_2d_3sd", g2[2]}}},
           {"mean_sd_x_cm", c.mean_sd_x_cm}, {"mean_sd_y_cm", c.mean_sd_y_cm}, {"mean_sd_angle_deg", c.mean_sd_angle_deg},
-          {"mean_weight", c.mean_weight}};
+          {"mean_weight", c.mean_weight},
+          {"mean_position_scale", c.mean_position_scale}, {"mean_angle_scale", c.mean_angle_scale}};
+}
+
+Json spread_scale_json(const io::SpreadScaleRecord& s) {
+  return {{"position", s.position}, {"angle", s.angle}, {"trials", s.trials}, {"folds", s.folds}};
 }
 
 }  // namespace
@@ -54,6 +65,8 @@ Json localization_setup_json(const tasks::LocalizationSetup& s) {
   return {{"threshold_kpa", s.features.threshold_kpa},
           {"frames", io::frame_choice_name(s.frames)},
           {"explore", s.explore},
+          {"calibration_folds", s.calibration_folds},
+          {"calibration_trials", s.calibration_trials},
           {"seed", s.seed},
           {"params", params_json(s)}};
 }
@@ -97,6 +110,9 @@ Json localization_evaluation_json(const std::string& data_path, const io::GraspD
   out["mean_angle_error_deg"] = ev.mean_angle_error_deg;
   out["failed"] = ev.failed;
   out["calibration"] = calibration_json(ev.calibration);
+  // The methods' own spread before the inner-cross-validation scale (equal to calibration when
+  // setup.calibration_folds is 0).
+  out["calibration_raw"] = calibration_json(ev.calibration_raw);
   out["setup"] = localization_setup_json(setup);
   Json trials = Json::array();
   for (const auto& t : ev.trials) {
@@ -129,7 +145,10 @@ Json fit_localization_model(const std::string& data_path, const io::GraspDataset
   file.frames = setup.frames;
   file.trained_on_file = data_path;
   file.trained_on_grasps = static_cast<int>(grasps.size());
+  file.fuse_phases = setup.fuse_phases;
   file.model = loc::fit_model(setup.method, grasps, setup.params, setup.seed);
+  const tasks::SpreadScale scale = tasks::model_spread_scale(data, setup);
+  file.spread_scale = io::SpreadScaleRecord{scale.position, scale.angle, scale.trials, scale.folds};
   io::write_localization_model(out_path, file);
   int observations = 0;
   for (const auto& g : grasps) observations += static_cast<int>(g.observations.size());
@@ -145,6 +164,7 @@ Json fit_localization_model(const std::string& data_path, const io::GraspDataset
     out["primitive_features"] = p->primitive_count();
     out["nodes"] = p->nodes.size();
   }
+  out["spread_scale"] = spread_scale_json(*file.spread_scale);
   out["setup"] = localization_setup_json(setup);
   return out;
 }
@@ -155,7 +175,11 @@ Json infer_localization(const std::string& model_path, const io::LocalizationMod
   tasks::LocalizationSetup setup;
   setup.features = file.features;
   setup.frames = file.frames;
+  setup.fuse_phases = file.fuse_phases;
   setup.explore = explore;
+  // The model's stored calibration (an older file without one: factor 1, said in the output).
+  const io::SpreadScaleRecord stored = file.spread_scale.value_or(io::SpreadScaleRecord{});
+  const tasks::SpreadScale scale{stored.position, stored.angle, stored.trials, stored.folds};
   const Rng seeds(seed);
   const double symmetry = deg_to_rad(file.symmetry_deg);
   Json estimates = Json::array();
@@ -163,7 +187,8 @@ Json infer_localization(const std::string& model_path, const io::LocalizationMod
   int with_truth = 0, failed = 0;
   for (std::size_t k = 0; k < data.grasps.size(); ++k) {
     const auto& g = data.grasps[k];
-    const auto est = loc::infer_pose(file.model, tasks::grasp_observed_parts(g, setup), seeds.split(k).next_u64());
+    auto est = loc::infer_pose(file.model, tasks::grasp_observed_parts(g, setup), seeds.split(k).next_u64());
+    tasks::apply_spread_scale(est, scale);
     if (!est.valid) ++failed;
     Json j;
     j["index"] = g.index;
@@ -189,6 +214,13 @@ Json infer_localization(const std::string& model_path, const io::LocalizationMod
   out["grasps"] = data.grasps.size();
   out["failed"] = failed;
   out["with_true_pose"] = with_truth;
+  Json applied = spread_scale_json(stored);
+  applied["source"] = file.spread_scale ? "model file" : "none";
+  if (!file.spread_scale) {
+    applied["note"] = "the model file has no spread_scale (written before models stored their calibration): "
+                      "each mode's cov is the method's raw spread, factor 1";
+  }
+  out["spread_scale"] = std::move(applied);
   if (with_truth > 0) {
     out["mean_position_error_cm"] = sum_pos / with_truth;
     out["mean_angle_error_deg"] = sum_ang / with_truth;

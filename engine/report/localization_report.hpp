@@ -25,14 +25,16 @@ nlohmann::ordered_json localization_evaluation_json(const std::string& data_path
                                                     const tasks::LocalizationEvaluation& ev, const std::string& cv_name,
                                                     int max_modes);
 
-// `localize fit`: fits the model of `setup` on every grasp of `data`, writes it to `out_path`
-// (atomically) and returns what the command prints.
+// `localize fit`: fits the model of `setup` on every grasp of `data`, fits its spread scale by the
+// inner cross-validation on those grasps (tasks::model_spread_scale), writes both to `out_path`
+// (atomically) and returns what the command prints (with `spread_scale`).
 nlohmann::ordered_json fit_localization_model(const std::string& data_path, const io::GraspDataset& data,
                                               const tasks::LocalizationSetup& setup, const std::string& out_path);
 
 // `localize infer`: localizes every grasp of `data` on its own with a saved model (PHOR's draws
-// from `seed`; with `explore`, also from the grasps' exploratory frames) and returns what the
-// command prints.
+// from `seed`; with `explore`, also from the grasps' exploratory frames), scales every mode's
+// covariance by the model file's spread_scale (none stored: factor 1) and returns what the command
+// prints, `spread_scale` saying which factors were applied and where they came from.
 nlohmann::ordered_json infer_localization(const std::string& model_path, const io::LocalizationModelFile& file,
                                           const std::string& data_path, const io::GraspDataset& data, int max_modes,
                                           std::uint64_t seed, bool explore = false);

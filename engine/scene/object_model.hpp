@@ -7,12 +7,33 @@
 // the pads press along the object's z axis.
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace tactus::scene {
 
 enum class PartShape { kBox, kCylinder, kSphere, kCapsule, kHull };
+
+class MeshSurface;
+
+// A [[part]] with shape = "mesh" (docs/objects.md), shared by the convex pieces it becomes.
+struct MeshPartInfo {
+  std::filesystem::path file;
+  std::shared_ptr<const MeshSurface> surface;  // the original triangles, about their box centre
+  Eigen::Vector3d surface_offset_m = Eigen::Vector3d::Zero();  // that centre in the owner piece's frame
+  double mass_kg = 0.0;
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();                // object frame
+  Eigen::Matrix3d inertia_kg_m2 = Eigen::Matrix3d::Zero();        // about com_m, object-frame axes
+  // The same centre and tensor in the owner piece's frame (position and axes), so a body made of
+  // the pieces wherever they are placed gets the mesh's own inertia (engine/world/sim_body.cpp).
+  Eigen::Vector3d com_in_owner_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia_in_owner_kg_m2 = Eigen::Matrix3d::Zero();
+  double volume_m3 = 0.0;
+  int pieces = 0;                    // convex pieces (hull parts) of its collision
+  bool decomposed_now = false;       // HACD ran during this load (not read from the cache)
+  std::filesystem::path cache_file;  // empty when the pieces came from collision_file
+};
 
 struct ObjectPart {
   PartShape shape = PartShape::kBox;
@@ -23,6 +44,11 @@ struct ObjectPart {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();    // part frame in the object frame
   double mass_kg = 0.0;
   Eigen::Vector3f color{0.7f, 0.7f, 0.7f};
+  // Set on the hull pieces a mesh part becomes: the hulls are the collision shape; the piece with
+  // mesh_owner also carries the triangles, which the tactile rays hit and the studio draws (the
+  // other pieces are neither cast against nor drawn).
+  std::shared_ptr<const MeshPartInfo> mesh;
+  bool mesh_owner = false;
 };
 
 // Where random in-hand poses of grasp datasets are drawn (documented defaults keep the handle

@@ -5,8 +5,10 @@
 #include "algorithms/common/angles.hpp"
 #include "algorithms/common/error.hpp"
 #include "engine/io/atomic_file.hpp"
+#include "engine/robot/urdf_loader.hpp"
 #include "engine/scene/assets.hpp"
 #include "engine/scene/toml_reader.hpp"
+#include "engine/sensors/sensor_file.hpp"
 
 namespace tactus::scene {
 
@@ -86,8 +88,31 @@ void read_gripper(const TomlTable& t, GripperSpec& g) {
   }
 }
 
-void read_pad_grid(const TomlTable& t, sensors::PadGrid& g) {
-  t.allow_only({"rows", "cols", "pitch_mm", "offset_mm"});
+// `sensor = "NAME"` (assets/sensors) or a path, relative to the scene file's folder.
+sensors::SensorFile read_sensor_choice(const TomlTable& t) {
+  const std::string name = t.string("sensor");
+  std::filesystem::path path(name);
+  if (path.is_relative() && path.extension() == ".toml") {
+    const auto beside = std::filesystem::path(t.file()).parent_path() / path;
+    if (std::filesystem::exists(beside)) path = beside;
+  }
+  try {
+    return sensors::load_sensor(path.string());
+  } catch (const InputError& e) {
+    t.fail("sensor", e.what());
+  }
+}
+
+void read_pad_grid(const TomlTable& t, sensors::TactileSensorParams& p, int pad) {
+  sensors::PadGrid& g = p.pads[static_cast<std::size_t>(pad)];
+  if (t.has("sensor")) {
+    try {
+      sensors::apply_sensor_to_pad(read_sensor_choice(t), pad, p);
+    } catch (const InputError& e) {
+      t.fail("sensor", e.what());
+    }
+  }
+  t.allow_only({"rows", "cols", "pitch_mm", "offset_mm", "sensor"});
   g.rows = static_cast<int>(t.integer_or("rows", g.rows, 1, 256));
   g.cols = static_cast<int>(t.integer_or("cols", g.cols, 1, 256));
   const Eigen::Vector2d pitch = t.vec2_or("pitch_mm", {1000.0 * g.pitch_x_m, 1000.0 * g.pitch_y_m}, 0.5, 100.0);
@@ -99,7 +124,8 @@ void read_pad_grid(const TomlTable& t, sensors::PadGrid& g) {
 void read_tactile(const TomlTable& t, sensors::TactileSensorParams& p) {
   t.allow_only({"rows", "cols", "pitch_mm", "samples_per_cell", "spread_mm", "border_cells", "column_scan",
                 "noise_counts", "crosstalk", "threshold_kpa", "saturation_kpa", "vcc_v", "pulldown_ohm", "adc_bits",
-                "law_a", "law_b", "law_c_kpa", "accel_range_g", "accel_noise_g", "pad0", "pad1"});
+                "law_a", "law_b", "law_c_kpa", "accel_range_g", "accel_noise_g", "pad0", "pad1", "sensor"});
+  if (t.has("sensor")) sensors::apply_sensor(read_sensor_choice(t), p);
   sensors::PadGrid common = p.pads[0];
   common.rows = static_cast<int>(t.integer_or("rows", common.rows, 1, 256));
   common.cols = static_cast<int>(t.integer_or("cols", common.cols, 1, 256));
@@ -107,8 +133,8 @@ void read_tactile(const TomlTable& t, sensors::TactileSensorParams& p) {
   common.pitch_x_m = 0.001 * pitch.x();
   common.pitch_y_m = 0.001 * pitch.y();
   p.pads = {common, common};
-  if (auto pad = t.table("pad0")) read_pad_grid(*pad, p.pads[0]);
-  if (auto pad = t.table("pad1")) read_pad_grid(*pad, p.pads[1]);
+  if (auto pad = t.table("pad0")) read_pad_grid(*pad, p, 0);
+  if (auto pad = t.table("pad1")) read_pad_grid(*pad, p, 1);
   p.samples_per_cell = static_cast<int>(t.integer_or("samples_per_cell", p.samples_per_cell, 1, 16));
   p.spread_m = 0.001 * t.number_or("spread_mm", 1000.0 * p.spread_m, 0.0, 50.0);
   p.border_cells = static_cast<int>(t.integer_or("border_cells", p.border_cells, 0, 4));
@@ -157,13 +183,67 @@ ObjectPlacement read_object(const TomlTable& t) {
   return o;
 }
 
+// [robot]: the URDF is loaded here once, so a wrong link name or posture is the scene's error.
+RobotSpec read_robot(const TomlTable& t) {
+  t.allow_only({"urdf", "base_position_m", "base_rpy_deg", "flange", "rest_deg"});
+  RobotSpec r;
+  const std::string name = t.string("urdf");
+  std::filesystem::path p(name);
+  if (name.find('/') == std::string::npos) {
+    p = assets_dir() / "robots" / (name.ends_with(".urdf") ? name : name + ".urdf");
+  } else if (p.is_relative()) {
+    p = std::filesystem::path(t.file()).parent_path() / p;
+  }
+  robot::RobotModel model;
+  try {
+    model = robot::load_urdf(p);
+  } catch (const InputError& e) {
+    t.fail("urdf", std::string(e.what()) + " (a name in assets/robots or a path relative to the scene file)");
+  }
+  r.urdf = p.string();
+  r.base_position_m = t.vec3_or("base_position_m", r.base_position_m, -kWorld, kWorld);
+  r.base_rpy_deg = t.vec3_or("base_rpy_deg", r.base_rpy_deg, -360.0, 360.0);
+  r.flange_link = t.string_or("flange", r.flange_link);
+  if (model.link_index(r.flange_link) < 0) {
+    std::string links;
+    for (const auto& l : model.links) links += (links.empty() ? "" : ", ") + l.name;
+    t.fail("flange", "'" + r.flange_link + "' is not a link of " + p.string() + "; allowed: " + links);
+  }
+  if (t.has("rest_deg")) {
+    const Eigen::VectorXd v = t.numbers("rest_deg", model.dof(), -360.0, 360.0);
+    for (int i = 0; i < model.dof(); ++i) {
+      const robot::Joint& j = model.joints[static_cast<std::size_t>(model.movable[static_cast<std::size_t>(i)])];
+      const double rad = deg_to_rad(v[i]);
+      if (rad < j.lower || rad > j.upper) {
+        t.fail("rest_deg", "value " + std::to_string(i + 1) + " (" + j.name + ") " + std::to_string(v[i]) +
+                               " deg lies outside the joint's limits");
+      }
+      r.rest_deg.push_back(v[i]);
+    }
+  } else {
+    r.rest_deg.assign(static_cast<std::size_t>(model.dof()), 0.0);
+  }
+  return r;
+}
+
 }  // namespace
+
+Eigen::Isometry3d RobotSpec::base_pose() const {
+  const double kDeg = deg_to_rad(1.0);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = base_position_m;
+  t.linear() = (Eigen::AngleAxisd(base_rpy_deg.z() * kDeg, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(base_rpy_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(base_rpy_deg.x() * kDeg, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  return t;
+}
 
 SceneSpec parse_scene(const std::string& text, const std::string& file) {
   TomlDocument doc(text, file);
   const TomlTable root = doc.root();
   root.allow_only({"name", "description", "physics", "sensor", "tactile", "table", "elevation", "ramp",
-                   "gripper", "object"});
+                   "gripper", "object", "robot"});
   SceneSpec s;
   s.file = file;
   s.name = root.string_or("name", std::filesystem::path(file).stem().string());
@@ -178,12 +258,24 @@ SceneSpec parse_scene(const std::string& text, const std::string& file) {
                    ") must not exceed physics.rate_hz (" + std::to_string(s.physics.rate_hz) + ")");
   }
   if (auto t = root.table("tactile")) read_tactile(*t, s.tactile);
+  // A sensor file's scan rate holds unless the scene sets [sensor] rate_hz.
+  const auto sensor_table = root.table("sensor");
+  const bool scene_rate = sensor_table && sensor_table->has("rate_hz");
+  static const std::string kDefaultSensor = sensors::TactileSensorParams{}.sensor_name;
+  if (s.tactile.sensor_name != kDefaultSensor && !scene_rate) {
+    s.sensor_rate_hz = s.tactile.rate_hz;
+    if (s.sensor_rate_hz > s.physics.rate_hz) {
+      root.fail_here("the sensor's scan rate_hz (" + std::to_string(s.sensor_rate_hz) +
+                     ") must not exceed physics.rate_hz (" + std::to_string(s.physics.rate_hz) + ")");
+    }
+  }
   s.tactile.rate_hz = s.sensor_rate_hz;
   if (auto t = root.table("table")) read_table(*t, s.table);
   if (auto t = root.table("elevation")) s.elevation = read_elevation(*t);
   if (auto t = root.table("ramp")) s.ramp = read_ramp(*t);
   if (auto t = root.table("gripper")) read_gripper(*t, s.gripper);
   for (const auto& t : root.tables("object")) s.objects.push_back(read_object(t));
+  if (auto t = root.table("robot")) s.robot = read_robot(*t);
   int held = 0;
   for (const auto& o : s.objects) held += o.in_hand ? 1 : 0;
   if (held > 1) root.fail_here("at most one [[object]] may be in_hand, found " + std::to_string(held));

@@ -74,6 +74,17 @@ struct ObjectPlacement {
   double jitter_deg = 0.0;                    // seeded random offset of the angle(s)
 };
 
+// [robot]: an arm from a URDF carrying the gripper at a link (docs/robots.md). Without it the
+// gripper floats, driven by its own Cartesian impedance.
+struct RobotSpec {
+  std::string urdf;                                // resolved path of the URDF file
+  Eigen::Vector3d base_position_m{0.0, 0.0, 0.0};  // base link in the world
+  Eigen::Vector3d base_rpy_deg{0.0, 0.0, 0.0};
+  std::string flange_link = "flange";              // the link the gripper's palm is mounted on
+  std::vector<double> rest_deg;                    // rest posture, one per movable joint
+  [[nodiscard]] Eigen::Isometry3d base_pose() const;
+};
+
 struct SceneSpec {
   std::string name;
   std::string description;
@@ -86,6 +97,7 @@ struct SceneSpec {
   std::optional<RampSpec> ramp;
   GripperSpec gripper;
   std::vector<ObjectPlacement> objects;
+  std::optional<RobotSpec> robot;
 };
 
 SceneSpec parse_scene(const std::string& text, const std::string& file);

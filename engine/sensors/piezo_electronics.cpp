@@ -39,7 +39,8 @@ double PiezoElectronics::reported_pressure_kpa(int counts) const {
 }
 
 void PiezoElectronics::read_pad(const double* pressure_kpa, int rows, int cols, Rng& rng, int* adc_out,
-                                double* reported_kpa_out, Eigen::MatrixXd& g) const {
+                                double* reported_kpa_out, Eigen::MatrixXd& g, const double* taxel_gain,
+                                const double* taxel_offset_counts) const {
   // Conductance of every cell; the material saturates, so pressures beyond the range do not
   // lower the resistance further.
   for (int r = 0; r < rows; ++r) {
@@ -65,6 +66,8 @@ void PiezoElectronics::read_pad(const double* pressure_kpa, int rows, int cols, 
         total += p_.crosstalk * ghost;
       }
       double counts = counts_from_conductance(total);
+      if (taxel_gain != nullptr) counts *= taxel_gain[r * cols + c];
+      if (taxel_offset_counts != nullptr) counts += taxel_offset_counts[r * cols + c];
       if (p_.noise_counts > 0) counts += p_.noise_counts * rng.normal();
       const int q = static_cast<int>(std::clamp(std::lround(counts), 0L, static_cast<long>(max_count_)));
       adc_out[r * cols + c] = q;

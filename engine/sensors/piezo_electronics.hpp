@@ -26,8 +26,11 @@ class PiezoElectronics {
 
   // Converts one pad's true pressures (rows x cols, row-major) to ADC counts and reported kPa.
   // Allocates nothing once `conductance_scratch` has the pad's size.
+  // `taxel_gain` and `taxel_offset_counts` (may be null: 1 and 0) scale and shift each taxel's
+  // noise-free counts, the non-uniformity a calibration fit measures.
   void read_pad(const double* pressure_kpa, int rows, int cols, Rng& rng, int* adc_out, double* reported_kpa_out,
-                Eigen::MatrixXd& conductance_scratch) const;
+                Eigen::MatrixXd& conductance_scratch, const double* taxel_gain = nullptr,
+                const double* taxel_offset_counts = nullptr) const;
 
  private:
   PiezoParams p_;

@@ -37,16 +37,39 @@ PressureModel::PressureModel(const world::World& world, const TactileSensorParam
   for (int p = 0; p < 2; ++p) {
     const PadGrid& g = params_.pads[p];
     PadState& st = pads_[p];
-    st.rows = g.rows;
-    st.cols = g.cols;
+    st.rows = g.layout_rows();
+    st.cols = g.layout_cols();
     st.border = params_.border_cells;
     st.s = params_.samples_per_cell;
-    st.nx = (g.cols + 2 * st.border) * st.s;
-    st.ny = (g.rows + 2 * st.border) * st.s;
     st.dx = g.pitch_x_m / st.s;
     st.dy = g.pitch_y_m / st.s;
-    st.x0 = g.offset_m.x() - 0.5 * st.nx * st.dx + 0.5 * st.dx;
-    st.y0 = g.offset_m.y() - 0.5 * st.ny * st.dy + 0.5 * st.dy;
+    if (!g.explicit_centers()) {
+      st.nx = (g.cols + 2 * st.border) * st.s;
+      st.ny = (g.rows + 2 * st.border) * st.s;
+      st.x0 = g.offset_m.x() - 0.5 * st.nx * st.dx + 0.5 * st.dx;
+      st.y0 = g.offset_m.y() - 0.5 * st.ny * st.dy + 0.5 * st.dy;
+    } else {
+      // A field over the taxels' bounding box (whole taxel widths) plus the border; each taxel
+      // averages the s x s samples nearest its area.
+      Eigen::Vector2d lo = g.centers_m.front(), hi = g.centers_m.front();
+      for (const auto& c : g.centers_m) {
+        lo = lo.cwiseMin(c);
+        hi = hi.cwiseMax(c);
+      }
+      const int wx = static_cast<int>(std::ceil((hi.x() - lo.x()) / g.pitch_x_m - 1e-9)) + 1;
+      const int wy = static_cast<int>(std::ceil((hi.y() - lo.y()) / g.pitch_y_m - 1e-9)) + 1;
+      st.nx = (wx + 2 * st.border) * st.s;
+      st.ny = (wy + 2 * st.border) * st.s;
+      const Eigen::Vector2d mid = g.offset_m + 0.5 * (lo + hi);
+      st.x0 = mid.x() - 0.5 * st.nx * st.dx + 0.5 * st.dx;
+      st.y0 = mid.y() - 0.5 * st.ny * st.dy + 0.5 * st.dy;
+      for (const auto& c : g.centers_m) {
+        const double left = g.offset_m.x() + c.x() - 0.5 * g.pitch_x_m;
+        const double bottom = g.offset_m.y() + c.y() - 0.5 * g.pitch_y_m;
+        st.block_i.push_back(std::clamp(static_cast<int>(std::lround((left - (st.x0 - 0.5 * st.dx)) / st.dx)), 0, st.nx - st.s));
+        st.block_j.push_back(std::clamp(static_cast<int>(std::lround((bottom - (st.y0 - 0.5 * st.dy)) / st.dy)), 0, st.ny - st.s));
+      }
+    }
     st.cell_area = g.pitch_x_m * g.pitch_y_m;
     st.penetration = Eigen::MatrixXd::Zero(st.ny, st.nx);
     st.spread = Eigen::MatrixXd::Zero(st.ny, st.nx);
@@ -92,7 +115,8 @@ void PressureModel::penetration_from_body(int pad, const world::SimBody& body, c
       Eigen::Vector3d o = origin + (j - j0) * dv;
       for (int i = i0; i <= i1; ++i, o += du) {
         double t_in = 0, t_out = 0;
-        if (!intersect_line(part, o, d, t_in, t_out)) continue;
+        // Only the foam's depth matters: a mesh part skips its triangles beyond it.
+        if (!intersect_line(part, o, d, t_in, t_out, h)) continue;
         if (t_out <= 0.0 || t_in >= h) continue;
         const double depth = h - std::max(t_in, 0.0);
         double& cell = st.penetration(j, i);
@@ -159,6 +183,7 @@ void PressureModel::compute(const world::World& world, Eigen::VectorXd& pressure
     touching_.clear();
     contact_points_.clear();
     double force = 0;
+    Eigen::Vector3d friction_world = Eigen::Vector3d::Zero();
     for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
       const btPersistentManifold* man = dispatcher->getManifoldByIndexInternal(m);
       const bool jaw_is_0 = man->getBody0() == jaw.body.get();
@@ -180,12 +205,20 @@ void PressureModel::compute(const world::World& world, Eigen::VectorXd& pressure
         const double f = pt.getAppliedImpulse() / dt * std::abs(world::to_eigen(pt.m_normalWorldOnB).dot(n_world));
         force += f;
         contact_points_.emplace_back(local.x(), local.y(), f);
+        // The whole contact force on the jaw (Bullet applies the impulses to body A along
+        // +normalWorldOnB and +lateralFrictionDir); its in-plane part is the pad's tangential
+        // force, which includes the tilt of contact normals on curved or edged bodies.
+        const Eigen::Vector3d impulse = pt.getAppliedImpulse() * world::to_eigen(pt.m_normalWorldOnB) +
+                                        pt.m_appliedImpulseLateral1 * world::to_eigen(pt.m_lateralFrictionDir1) +
+                                        pt.m_appliedImpulseLateral2 * world::to_eigen(pt.m_lateralFrictionDir2);
+        friction_world += (jaw_is_0 ? 1.0 : -1.0) * impulse / dt;
       }
       if (touches && std::find(touching_.begin(), touching_.end(), other_body) == touching_.end()) {
         touching_.push_back(other_body);
       }
     }
     normal_force_n[p] = force;
+    st.friction_n = (pad_inv.linear() * friction_world).head<2>();
 
     st.penetration.setZero();
     for (const world::SimBody* b : touching_) penetration_from_body(p, *b, pad_pose);
@@ -203,14 +236,19 @@ void PressureModel::compute(const world::World& world, Eigen::VectorXd& pressure
     const int s = st.s;
     const double inv_samples = 1.0 / (s * s);
     double total = 0;
-    for (int r = 0; r < st.rows + 2 * st.border; ++r) {
+    if (!st.block_i.empty()) total = st.spread.sum() * inv_samples;
+    for (int r = 0; r < (st.block_i.empty() ? st.rows + 2 * st.border : 0); ++r) {
       for (int c = 0; c < st.cols + 2 * st.border; ++c) {
         total += st.spread.block(r * s, c * s, s, s).sum() * inv_samples;
       }
     }
     const double scale_kpa = (total > 0.0 && force > 0.0) ? force / (total * st.cell_area) / 1000.0 : 0.0;
     const int offset = layout_->pad_offset(p);
-    for (int r = 0; r < st.rows; ++r) {
+    for (std::size_t k = 0; k < st.block_i.size(); ++k) {
+      const double mean = st.spread.block(st.block_j[k], st.block_i[k], s, s).sum() * inv_samples;
+      pressure_kpa[offset + static_cast<int>(k)] = mean * scale_kpa;
+    }
+    for (int r = 0; r < (st.block_i.empty() ? st.rows : 0); ++r) {
       for (int c = 0; c < st.cols; ++c) {
         const double mean = st.spread.block((r + st.border) * s, (c + st.border) * s, s, s).sum() * inv_samples;
         pressure_kpa[offset + r * st.cols + c] = mean * scale_kpa;

@@ -36,6 +36,12 @@ class PressureModel {
   [[nodiscard]] const Eigen::MatrixXd& penetration_field(int pad) const { return pads_[pad].penetration; }
   [[nodiscard]] double sample_spacing_x_m(int pad) const { return pads_[pad].dx; }
   [[nodiscard]] double sample_spacing_y_m(int pad) const { return pads_[pad].dy; }
+  // Pad-frame (x, y) of sample (0, 0) of that field (row j, column i lies at origin + (i dx, j dy)).
+  [[nodiscard]] Eigen::Vector2d sample_origin_m(int pad) const { return {pads_[pad].x0, pads_[pad].y0}; }
+  // The tangential force the touching bodies exert on a pad's foam in the last compute(): the
+  // in-plane (pad-frame x, y = hand-plane axes) part of the contact forces, newtons; for the
+  // shear channels.
+  [[nodiscard]] const Eigen::Vector2d& friction_force_n(int pad) const { return pads_[pad].friction_n; }
 
  private:
   struct PadState {
@@ -49,6 +55,8 @@ class PressureModel {
     Eigen::MatrixXd spread;           // ny x nx
     Eigen::MatrixXd scratch;          // ny x nx
     std::vector<double> kernel_x, kernel_y;
+    std::vector<int> block_i, block_j;  // explicit taxel centres: first sample of each taxel's s x s block
+    Eigen::Vector2d friction_n = Eigen::Vector2d::Zero();
   };
   struct Contact {
     const world::SimBody* body;

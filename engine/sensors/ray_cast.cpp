@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/scene/mesh_surface.hpp"
+
 namespace tactus::sensors {
 
 using scene::PartShape;
@@ -62,6 +64,14 @@ std::vector<RayPart> make_ray_parts(const std::vector<scene::ObjectPart>& parts)
     RayPart r;
     r.shape = p.shape;
     r.pose_in_body = p.pose;
+    if (p.mesh) {
+      if (!p.mesh_owner) continue;
+      r.mesh = p.mesh->surface;
+      r.pose_in_body = p.pose * Eigen::Translation3d(p.mesh->surface_offset_m);
+      r.bounding_radius = r.mesh->bounding_radius();
+      out.push_back(std::move(r));
+      continue;
+    }
     switch (p.shape) {
       case PartShape::kBox:
         r.half_extents = p.half_extents_m;
@@ -119,9 +129,10 @@ std::vector<RayPart> make_ray_parts(const std::vector<scene::ObjectPart>& parts)
 }
 
 bool intersect_line(const RayPart& part, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double& t_in,
-                    double& t_out) {
+                    double& t_out, double t_max) {
   t_in = -kInf;
   t_out = kInf;
+  if (part.mesh) return part.mesh->chord_until(o, d, t_max, t_in, t_out);
   switch (part.shape) {
     case PartShape::kBox:
       for (int k = 0; k < 3; ++k) {

@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "algorithms/tactile/tactile_image.hpp"
 
@@ -17,7 +19,31 @@ struct PadGrid {
   double pitch_x_m = 0.020;  // column spacing
   double pitch_y_m = 0.020;  // row spacing
   Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();  // grid centre relative to the pad centre
+  // Layouts that are not grids: explicit taxel centres (relative to offset_m, metres). When set,
+  // the pad reports rows = 1, cols = centers_m.size(), and pitch_x_m, pitch_y_m are each taxel's
+  // sensing area (width along x, height along y).
+  std::vector<Eigen::Vector2d> centers_m;
+  // Per-taxel raw-count gain and offset (a calibration fit, docs/sensors.md); empty = 1 and 0.
+  std::vector<double> taxel_gain;
+  std::vector<double> taxel_offset_counts;
+
+  [[nodiscard]] bool explicit_centers() const { return !centers_m.empty(); }
+  [[nodiscard]] int taxels() const { return explicit_centers() ? static_cast<int>(centers_m.size()) : rows * cols; }
+  [[nodiscard]] int layout_rows() const { return explicit_centers() ? 1 : rows; }
+  [[nodiscard]] int layout_cols() const { return explicit_centers() ? static_cast<int>(centers_m.size()) : cols; }
 };
+
+// The generic read-out: each taxel reports the normal force on its area, counts =
+// gain_counts_per_n * F + offset_counts + noise, rounded and clipped to the ADC's range; the
+// reported pressure is (counts - offset) / gain / area, and 0 below threshold_kpa.
+struct ForceReadoutParams {
+  double gain_counts_per_n = 100.0;
+  double offset_counts = 0.0;
+  int adc_bits = 12;
+  double noise_counts = 0.5;  // standard deviation, counts
+};
+
+enum class ReadoutKind { kPiezo, kForce };
 
 // Piezo-resistive cells read through a voltage divider: V_out = Vcc R_pd / (R + R_pd), and the
 // material law P(R) = a R^-b + c (P in kPa, R in ohm; here b > 0, so pressure falls as resistance
@@ -48,6 +74,18 @@ struct TactileSensorParams {
   double accel_noise_g = 0.004;
   double opening_range_m = 0.12;  // potentiometer span, read by a 10-bit ADC
   int opening_bits = 10;
+  // From sensor files (docs/sensors.md); the defaults are the thesis's matrix.
+  std::string sensor_name = "thesis-8x8";
+  ReadoutKind readout = ReadoutKind::kPiezo;
+  ForceReadoutParams force{};
+  // Elastic-foundation modulus of the foam (pressure per indentation). The grasp simulation scales
+  // pressure to the solver's contact force and does not use it; `sensor synth-log` and `sensor fit`
+  // relate indentation depth to force with it.
+  double foam_stiffness_kpa_per_mm = 20.0;
+  double foam_thickness_m = 0.005;  // must equal the gripper's foam when the sensor is simulated
+  // Shear channels: each taxel's share of the pad's tangential (friction) force, in proportion to
+  // its pressure (TactileFrame::shear_n).
+  bool shear = false;
 };
 
 // The layout (cell centres in the hand plane) the sensor reports for a gripper whose pad centres

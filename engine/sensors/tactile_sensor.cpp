@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "algorithms/common/error.hpp"
 
 namespace tactus::sensors {
 
@@ -22,7 +25,13 @@ TactileSensor::TactileSensor(world::World& world, const TactileSensorParams& par
       params_((validate(params), params)),
       model_(world, params_),
       electronics_(params_.electronics),
+      force_readout_(params_.force),
       rng_(world.rng().split(kSensorStream)) {
+  if (std::abs(params_.foam_thickness_m - world.gripper().params().foam_thickness_m) > 1e-9) {
+    throw InputError("tactile sensor '" + params_.sensor_name + "': foam thickness " +
+                     std::to_string(1000.0 * params_.foam_thickness_m) + " mm differs from the gripper's foam (" +
+                     std::to_string(1000.0 * world.gripper().params().foam_thickness_m) + " mm)");
+  }
   steps_per_frame_ = std::max(1, static_cast<int>(std::lround(1.0 / (params_.rate_hz * world.dt()))));
   const int n = model_.layout()->total_cells();
   ideal_start_ = Eigen::VectorXd::Zero(n);
@@ -36,6 +45,7 @@ TactileSensor::TactileSensor(world::World& world, const TactileSensorParams& par
   conductance_scratch_ = Eigen::MatrixXd::Zero(max_rows, max_cols);
   frame_.pressure = TactileImage(model_.layout());
   frame_.adc = Eigen::VectorXi::Zero(n);
+  if (params_.shear) frame_.shear_n = Eigen::Matrix2Xd::Zero(2, n);
   model_.compute(world_, ideal_start_, force_);
   step_listener_id_ = world_.add_step_listener([this](world::World&) { on_step(); });
 }
@@ -91,9 +101,18 @@ void TactileSensor::publish(const Eigen::VectorXd& start_kpa, const Eigen::Vecto
         scanned_[k] = (1.0 - alpha) * start_kpa[k] + alpha * end_kpa[k];
       }
     }
-    electronics_.read_pad(scanned_.data() + off, pad.rows, pad.cols, rng_, frame_.adc.data() + off,
-                          frame_.pressure.pressure_kpa.data() + off, conductance_scratch_);
+    const PadGrid& grid = params_.pads[static_cast<std::size_t>(p)];
+    const double* gain = grid.taxel_gain.empty() ? nullptr : grid.taxel_gain.data();
+    const double* offset = grid.taxel_offset_counts.empty() ? nullptr : grid.taxel_offset_counts.data();
+    if (params_.readout == ReadoutKind::kForce) {
+      force_readout_.read_pad(scanned_.data() + off, pad.cells(), grid.pitch_x_m * grid.pitch_y_m, rng_,
+                              frame_.adc.data() + off, frame_.pressure.pressure_kpa.data() + off, gain, offset);
+    } else {
+      electronics_.read_pad(scanned_.data() + off, pad.rows, pad.cols, rng_, frame_.adc.data() + off,
+                            frame_.pressure.pressure_kpa.data() + off, conductance_scratch_, gain, offset);
+    }
   }
+  if (params_.shear) fill_shear(end_kpa);
   // Accelerometers: mean specific force over the frame (the BMA020's lowest bandwidth), noise, 10 bits.
   const double lsb_g = 2.0 * params_.accel_range_g / (1 << params_.accel_bits);
   const long half = 1L << (params_.accel_bits - 1);
@@ -112,6 +131,23 @@ void TactileSensor::publish(const Eigen::VectorXd& start_kpa, const Eigen::Vecto
   step_in_frame_ = 0;
   ++frames_;
   for (auto& [id, fn] : listeners_) fn(frame_);
+}
+
+void TactileSensor::fill_shear(const Eigen::VectorXd& ideal_kpa) {
+  // The pad's friction force shared out by the ideal (pre-electronics) pressure at the frame's end:
+  // a taxel's tangential traction is taken proportional to its normal pressure (uniform friction
+  // coefficient over the contact), so the channels of a pad sum to its friction force.
+  const auto& layout = *model_.layout();
+  for (int p = 0; p < layout.pad_count(); ++p) {
+    const int off = layout.pad_offset(p);
+    const int n = layout.pads[p].cells();
+    const Eigen::Vector2d& friction = model_.friction_force_n(p);
+    frame_.friction_force_n[p] = friction;
+    const double total = ideal_kpa.segment(off, n).sum();
+    for (int k = 0; k < n; ++k) {
+      frame_.shear_n.col(off + k) = total > 0.0 ? Eigen::Vector2d(friction * (ideal_kpa[off + k] / total)) : Eigen::Vector2d::Zero();
+    }
+  }
 }
 
 }  // namespace tactus::sensors

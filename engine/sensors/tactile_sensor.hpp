@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "algorithms/common/rng.hpp"
+#include "engine/sensors/force_readout.hpp"
 #include "engine/sensors/piezo_electronics.hpp"
 #include "engine/sensors/pressure_model.hpp"
 #include "engine/sensors/tactile_frame.hpp"
@@ -44,11 +45,13 @@ class TactileSensor {
  private:
   void on_step();
   void publish(const Eigen::VectorXd& start_kpa, const Eigen::VectorXd& end_kpa);
+  void fill_shear(const Eigen::VectorXd& ideal_kpa);
 
   world::World& world_;
   TactileSensorParams params_;
   PressureModel model_;
   PiezoElectronics electronics_;
+  ForceReadout force_readout_;
   Rng rng_;
   int step_listener_id_ = 0;
   int steps_per_frame_ = 20;

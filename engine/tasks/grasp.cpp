@@ -19,11 +19,7 @@ int contact_points_between(world::World& world, const world::SimBody& a, const w
   return count;
 }
 
-GraspSession perform_grasp(const GraspRequest& request, std::uint64_t seed) {
-  return perform_grasp(scene::load_scene("grasp"), request, seed);
-}
-
-GraspSession perform_grasp(const scene::SceneSpec& base, const GraspRequest& request, std::uint64_t seed) {
+scene::SceneSpec grasp_scene(const scene::SceneSpec& base, const GraspRequest& request) {
   scene::SceneSpec spec = base;
   spec.objects.clear();
   scene::ObjectPlacement placement;
@@ -31,6 +27,15 @@ GraspSession perform_grasp(const scene::SceneSpec& base, const GraspRequest& req
   placement.in_hand = request.pose;
   spec.objects.push_back(placement);
   spec.gripper.grip_force_n = request.grip_force_n;
+  return spec;
+}
+
+GraspSession perform_grasp(const GraspRequest& request, std::uint64_t seed) {
+  return perform_grasp(scene::load_scene("grasp"), request, seed);
+}
+
+GraspSession perform_grasp(const scene::SceneSpec& base, const GraspRequest& request, std::uint64_t seed) {
+  const scene::SceneSpec spec = grasp_scene(base, request);
   world::WorldOptions options;
   options.preload_settle_s = request.settle_s;
   GraspSession session;

@@ -36,6 +36,9 @@ struct GraspSession {
 
 // Performs the grasp in `base` (its objects replaced by the requested one; its gripper, table and
 // [tactile] settings kept), by default the "grasp" scene.
+// `base` with the request's object alone, at its in-hand pose, and its grip force: the scene
+// every grasp of a request is simulated in.
+scene::SceneSpec grasp_scene(const scene::SceneSpec& base, const GraspRequest& request);
 GraspSession perform_grasp(const GraspRequest& request, std::uint64_t seed);
 GraspSession perform_grasp(const scene::SceneSpec& base, const GraspRequest& request, std::uint64_t seed);
 

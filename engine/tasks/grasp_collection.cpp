@@ -1,5 +1,7 @@
 #include "engine/tasks/grasp_collection.hpp"
 
+#include <btBulletDynamicsCommon.h>
+
 #include <cmath>
 
 #include "algorithms/common/angles.hpp"
@@ -16,6 +18,7 @@ RandomGrasp random_grasp(const scene::SceneSpec& base, const scene::ObjectModel&
   const double amax = o.angle_max_deg.value_or(object.grasp.angle_max_deg);
   if (amin > amax) throw InputError("grasps: angle range [" + std::to_string(amin) + ", " + std::to_string(amax) + "] is empty");
   std::optional<GraspSession> session;
+  std::uint64_t physics_seed = 0;
   GraspRequest req;
   req.object = object;
   req.grip_force_n = o.grip_force_n;
@@ -31,7 +34,8 @@ RandomGrasp random_grasp(const scene::SceneSpec& base, const scene::ObjectModel&
                                                           std::sin(a) * gp.x() + std::cos(a) * gp.y());
     req.pose = {100.0 * origin.x(), 100.0 * origin.y(), angle};
     try {
-      session = perform_grasp(base, req, rng.next_u64() >> 1);
+      physics_seed = rng.next_u64() >> 1;
+      session = perform_grasp(base, req, physics_seed);
     } catch (const InputError& e) {  // this pose does not fit in the hand: draw another
       last_error = e.what();
     }
@@ -40,10 +44,87 @@ RandomGrasp random_grasp(const scene::SceneSpec& base, const scene::ObjectModel&
     throw InputError("grasps: no reachable pose for grasp " + std::to_string(index) + " of " + object.name + " in " +
                      std::to_string(o.max_attempts) + " attempts (last: " + last_error + ")");
   }
-  return {std::move(*session), req};
+  return {std::move(*session), req, physics_seed};
 }
 
 namespace {
+
+// Steps `world` until the sensor completes its next frame.
+void next_frame(GraspSession& s) {
+  const long long n = s.sensor->frame_count();
+  while (s.sensor->frame_count() == n) s.world->step();
+}
+
+io::GraspFrame phase_frame(GraspSession& s, io::FramePhase phase) {
+  io::GraspFrame f{s.sensor->latest().t, s.sensor->latest().pressure, std::nullopt, std::nullopt};
+  f.phase = phase;
+  if (phase != io::FramePhase::kRest) f.true_pose = s.world->in_hand_pose(*s.world->held_object());
+  return f;
+}
+
+// perform_grasp with the sensor attached from the start: the world is built without its own
+// preload, and the preload's steps (close with the object weightless, then settle) run here, one
+// sensor frame at a time, so every frame of the closing and the settling is recorded into `rec`.
+// Ends as perform_grasp does (one more full frame at rest); the rest frames are the caller's.
+GraspSession grasp_recording_phases(const scene::SceneSpec& base, const GraspRequest& request, std::uint64_t seed,
+                                    io::GraspRecord& rec) {
+  const scene::SceneSpec spec = grasp_scene(base, request);
+  world::WorldOptions options;
+  const double close_s = options.preload_close_s;
+  options.preload_close_s = 0.0;
+  options.preload_settle_s = 0.0;
+  GraspSession session;
+  session.world = std::make_unique<world::World>(spec, seed, options);
+  world::World& world = *session.world;
+  session.sensor = std::make_unique<sensors::TactileSensor>(world, spec.tactile);
+  world::SimBody& obj = *world.held_object();
+  // The world's grip already commanded the close and restored gravity after its zero steps.
+  const btVector3 gravity = obj.body->getGravity();
+  obj.body->setGravity(btVector3(0, 0, 0));
+  const auto run = [&](double seconds, io::FramePhase phase) {
+    const long long steps = std::llround(seconds / world.dt());
+    long long frames = session.sensor->frame_count();
+    for (long long k = 0; k < steps; ++k) {
+      world.step();
+      if (session.sensor->frame_count() != frames) {
+        frames = session.sensor->frame_count();
+        rec.frames.push_back(phase_frame(session, phase));
+      }
+    }
+  };
+  run(close_s, io::FramePhase::kClosing);
+  obj.body->setGravity(gravity);
+  run(request.settle_s, io::FramePhase::kSettling);
+  next_frame(session);
+  session.frame = session.sensor->latest();
+  GraspOutcome& outcome = session.outcome;
+  outcome.true_pose = world.in_hand_pose(obj);
+  outcome.opening_m = world.gripper().opening_m();
+  outcome.grip_force_n = world.gripper().grip_force_n();
+  outcome.contact_count = contact_points_between(world, obj, world.gripper().jaw(0)) +
+                          contact_points_between(world, obj, world.gripper().jaw(1));
+  return session;
+}
+
+// The lift of GraspCollectionOptions::phases: the hand's target rises linearly by lift_mm over
+// lift_s, then stays for hold_s; every completed frame is recorded.
+void record_lift(GraspSession& s, const GraspCollectionOptions& o, io::GraspRecord& rec) {
+  world::World& world = *s.world;
+  const Eigen::Isometry3d start = world.spec().gripper.hand_pose();
+  const long long ramp = std::max(1LL, std::llround(o.lift_s / world.dt()));
+  const long long hold = std::llround(o.hold_s / world.dt());
+  long long frames = s.sensor->frame_count();
+  for (long long k = 1; k <= ramp + hold; ++k) {
+    Eigen::Isometry3d target = start;
+    target.translation().z() += 0.001 * o.lift_mm * static_cast<double>(std::min(k, ramp)) / static_cast<double>(ramp);
+    world.gripper().set_target(target);
+    world.step();
+    if (s.sensor->frame_count() != frames) {
+      frames = s.sensor->frame_count();
+      rec.frames.push_back(phase_frame(s, io::FramePhase::kLift));
+    }
+  }
+}
 
 // The re-grasp of GraspCollectionOptions::regrasp_cm, appended to `rec` as exploratory frames.
 void record_regrasp(const scene::SceneSpec& base, GraspRequest req, const scene::InHandPose& settled,
@@ -95,20 +176,28 @@ io::GraspDataset collect_grasps(const scene::SceneSpec& base, const scene::Objec
   d.info["angle_max_deg"] = amax;
   d.info["settle_s"] = o.settle_s;
   if (o.regrasp_cm) d.info["regrasp_cm"] = *o.regrasp_cm;
+  if (o.phases) d.info["lift_mm"] = o.lift_mm;
   for (int i = 0; i < o.count; ++i) {
     Rng rng = master.split(static_cast<std::uint64_t>(i));
     RandomGrasp g = random_grasp(base, object, o, rng, i);
-    GraspSession& session = g.session;
     const GraspRequest& req = g.request;
     io::GraspRecord rec;
     rec.index = i;
+    if (o.phases) {
+      // The same grasp again, from the same request and physics seed, recording every phase.
+      // The sensor goes before its world (it unregisters from it).
+      g.session.sensor.reset();
+      g.session.world.reset();
+      g.session = grasp_recording_phases(base, req, g.physics_seed, rec);
+    }
+    GraspSession& session = g.session;
     rec.frames.push_back({session.frame.t, session.frame.pressure, std::nullopt, std::nullopt});
     for (int f = 1; f < o.frames; ++f) {
-      const long long n = session.sensor->frame_count();
-      while (session.sensor->frame_count() == n) session.world->step();
+      next_frame(session);
       rec.frames.push_back({session.sensor->latest().t, session.sensor->latest().pressure, std::nullopt, std::nullopt});
     }
     rec.true_pose = session.world->in_hand_pose(*session.world->held_object());
+    if (o.phases) record_lift(session, o, rec);
     if (o.regrasp_cm) record_regrasp(base, req, *rec.true_pose, *o.regrasp_cm, o.frames, rng.next_u64() >> 1, rec);
     rec.info["opening_m"] = session.outcome.opening_m;
     rec.info["contact_count"] = session.outcome.contact_count;

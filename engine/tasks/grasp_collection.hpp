@@ -32,6 +32,18 @@ struct GraspCollectionOptions {
   // kept still while the jaws were open), so it settles on its own, as a real re-grasp would.
   // A re-grasp that does not fit in the hand is left out of that grasp's record.
   std::optional<double> regrasp_cm;
+  // Frames of every phase of the grasp (io::FramePhase), not only at rest: every sensor frame
+  // while the jaws close (the object weightless, as in every grasp here) and while it settles
+  // under gravity, then the `frames` rest frames, then every frame while the hand lifts by
+  // `lift_mm` over `lift_s` and holds the height for `hold_s`. Closing, settling and lift frames
+  // carry the object's true pose at that frame. The physics up to the end of the settling is step
+  // for step that of a grasp without phases; the rest frames then follow the sensor's own frame
+  // clock (up to one frame period earlier than without phases, the object at rest either way) and
+  // their noise differs (the sensor has drawn noise for the earlier frames).
+  bool phases = false;
+  double lift_mm = 5.0;
+  double lift_s = 0.1;
+  double hold_s = 0.2;
 };
 
 // One grasp at a random reachable pose, drawn from `rng` exactly as collect_grasps draws each of
@@ -41,6 +53,7 @@ struct GraspCollectionOptions {
 struct RandomGrasp {
   GraspSession session;
   GraspRequest request;  // as asked for; session.outcome.true_pose is where the object settled
+  std::uint64_t physics_seed = 0;  // the seed perform_grasp was given
 };
 RandomGrasp random_grasp(const scene::SceneSpec& base, const scene::ObjectModel& object, const GraspCollectionOptions& options,
                          Rng& rng, int index = 0);

@@ -205,7 +205,9 @@ CloudPanel aligned_clouds(const LocalizationReproductionObject& o, const Localiz
 
 }  // namespace
 
-bool has_new_evidence(const LocalizationReproductionOptions& o) { return o.frames_per_grasp > 1 || o.regrasp_cm.has_value(); }
+bool has_new_evidence(const LocalizationReproductionOptions& o) {
+  return o.frames_per_grasp > 1 || o.regrasp_cm.has_value() || o.phases;
+}
 
 std::uint64_t reproduction_object_seed(std::uint64_t seed, int position) {
   return Rng(seed).split(static_cast<std::uint64_t>(position)).next_u64() >> 1;  // < 2^63 (CLI range)
@@ -264,6 +266,7 @@ LocalizationReproduction reproduce_localization(const LocalizationReproductionOp
       c.count = options.grasps_per_object;
       c.grip_force_n = options.grip_force_n;
       c.frames = options.frames_per_grasp;
+      c.phases = options.phases;
       const auto& ro = options.regrasp_objects;
       if (std::find(ro.begin(), ro.end(), options.objects[i]) != ro.end()) c.regrasp_cm = options.regrasp_cm;
       auto& o = r.objects[i];
@@ -306,6 +309,12 @@ LocalizationReproduction reproduce_localization(const LocalizationReproductionOp
       if (j.evidence) {  // the method parameters are the thesis protocol's; only the evidence differs
         setup.params = options.setup.params;
         setup.features = options.setup.features;
+        // --phases asks for the closing, settling and lift frames to vote too (the library's
+        // fuse_phases default is rest only).
+        if (options.phases) {
+          setup.fuse_phases = {io::FramePhase::kClosing, io::FramePhase::kSettling, io::FramePhase::kRest,
+                               io::FramePhase::kLift};
+        }
       }
       setup.method = options.methods[j.method];
       setup.seed = options.seed;
@@ -376,6 +385,10 @@ std::string localization_table_markdown(const LocalizationReproduction& r, Cross
   s << ". Thesis: 40 real grasps per tool (section 4.2.2).";
   if (evidence) {
     s << " New evidence: " << o.frames_per_grasp << " frame(s) per grasp at rest, each voting on its own";
+    if (o.phases) {
+      s << ", and every frame of the closing, the settling and a " << fixed(GraspCollectionOptions{}.lift_mm, 0)
+        << " mm lift, their votes weighted by their pressure";
+    }
     if (o.regrasp_cm) {
       s << ", and for";
       for (const auto& name : o.regrasp_objects) s << " " << name;
@@ -442,22 +455,64 @@ namespace {
 
 struct CalibrationLine {
   std::string object, method, cv, protocol;
-  const UncertaintyCalibration* c;
+  UncertaintyCalibration calibrated, raw;
 };
 
+// Counts of two calibrations pooled (means weighted by trials).
+UncertaintyCalibration pooled(const UncertaintyCalibration& a, const UncertaintyCalibration& b) {
+  UncertaintyCalibration c;
+  c.trials = a.trials + b.trials;
+  c.x_1sd = a.x_1sd + b.x_1sd;
+  c.x_2sd = a.x_2sd + b.x_2sd;
+  c.x_3sd = a.x_3sd + b.x_3sd;
+  c.y_1sd = a.y_1sd + b.y_1sd;
+  c.y_2sd = a.y_2sd + b.y_2sd;
+  c.y_3sd = a.y_3sd + b.y_3sd;
+  c.angle_1sd = a.angle_1sd + b.angle_1sd;
+  c.angle_2sd = a.angle_2sd + b.angle_2sd;
+  c.angle_3sd = a.angle_3sd + b.angle_3sd;
+  c.position_1sd = a.position_1sd + b.position_1sd;
+  c.position_2sd = a.position_2sd + b.position_2sd;
+  c.position_3sd = a.position_3sd + b.position_3sd;
+  const auto mean = [&](double x, double y) {
+    return c.trials > 0 ? (x * a.trials + y * b.trials) / c.trials : 0.0;
+  };
+  c.mean_sd_x_cm = mean(a.mean_sd_x_cm, b.mean_sd_x_cm);
+  c.mean_sd_y_cm = mean(a.mean_sd_y_cm, b.mean_sd_y_cm);
+  c.mean_sd_angle_deg = mean(a.mean_sd_angle_deg, b.mean_sd_angle_deg);
+  c.mean_weight = mean(a.mean_weight, b.mean_weight);
+  c.mean_position_scale = mean(a.mean_position_scale, b.mean_position_scale);
+  c.mean_angle_scale = mean(a.mean_angle_scale, b.mean_angle_scale);
+  return c;
+}
+
+// Every object, method, scheme and protocol, then per method, scheme and protocol all objects
+// pooled ("all").
 std::vector<CalibrationLine> calibration_lines(const LocalizationReproduction& r) {
-  std::vector<CalibrationLine> out;
+  std::vector<CalibrationLine> out, all;
   const bool ev = has_new_evidence(r.options);
   for (const auto& obj : r.objects) {
+    std::size_t k = 0;
     for (std::size_t m = 0; m < r.options.methods.size(); ++m) {
       for (int p = 0; p < (ev ? 2 : 1); ++p) {
         for (auto cv : {CrossValidation::kLeaveOneOut, CrossValidation::kLeaveGroupOut}) {
-          out.push_back({obj.object, loc::method_name(r.options.methods[m]), cross_validation_name(cv),
-                         p == 0 ? "thesis" : "evidence", &evaluation(obj, m, cv, p == 1).calibration});
+          const LocalizationEvaluation& e = evaluation(obj, m, cv, p == 1);
+          CalibrationLine line{obj.object, loc::method_name(r.options.methods[m]), cross_validation_name(cv),
+                               p == 0 ? "thesis" : "evidence", e.calibration, e.calibration_raw};
+          if (k == all.size()) {
+            all.push_back(line);
+            all.back().object = "all";
+          } else {
+            all[k].calibrated = pooled(all[k].calibrated, line.calibrated);
+            all[k].raw = pooled(all[k].raw, line.raw);
+          }
+          ++k;
+          out.push_back(std::move(line));
         }
       }
     }
   }
+  if (r.objects.size() > 1) out.insert(out.end(), all.begin(), all.end());
   return out;
 }
 
@@ -467,20 +522,36 @@ double fraction(int k, int n) { return n > 0 ? static_cast<double>(k) / n : 0.0;
 
 std::string uncertainty_calibration_markdown(const LocalizationReproduction& r) {
   std::ostringstream s;
+  const auto& g1 = kGaussianCoverage1d;
+  const auto& g2 = kGaussianCoverage2d;
   s << "Calibration of the reported uncertainty: the fraction of held-out trials whose error (best mode - truth) lies "
-       "within 1 and 2 standard deviations of the best mode's covariance, per axis (a Gaussian: 68 % / 95 %) and as a "
-       "2-D position Mahalanobis distance (a 2-D Gaussian: 39 % / 86 %). sd: the mean reported standard deviations; "
-       "weight: the mean evidence share of the best mode.\n\n";
-  s << "| object | method | cv | protocol | trials | x 1sd / 2sd | y 1sd / 2sd | angle 1sd / 2sd | position 2-D 1sd / 2sd | sd x / y cm | sd angle deg | weight |\n";
-  s << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const auto pct = [](int k, int n) { return fixed(100.0 * fraction(k, n), 0) + " %"; };
+       "within 1, 2 and 3 standard deviations of the best mode's covariance, per axis and as a 2-D position "
+       "Mahalanobis distance, beside a Gaussian's (first row). `raw`: the method's own spread; `calibrated`: scaled "
+       "by the position and angle factors fitted on each fold's training grasps only (inner cross-validation, "
+       "LocalizationSetup::calibration_folds; the scale column is their mean). sd: the mean reported standard "
+       "deviations; weight: the mean evidence share of the best mode. `all`: every object pooled.\n\n";
+  s << "| object | method | cv | protocol | spread | trials | x 1 / 2 / 3 sd | y 1 / 2 / 3 sd | angle 1 / 2 / 3 sd | "
+       "position 2-D 1 / 2 / 3 sd | sd x / y cm | sd angle deg | scale position / angle | weight |\n";
+  s << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto pct = [](double f) { return fixed(100.0 * f, 0) + " %"; };
+  const auto three = [&](int a, int b, int c, int n) {
+    return pct(fraction(a, n)) + " / " + pct(fraction(b, n)) + " / " + pct(fraction(c, n));
+  };
+  const std::string g1s = pct(g1[0]) + " / " + pct(g1[1]) + " / " + pct(g1[2]);
+  s << "| Gaussian | | | | expected | | " << g1s << " | " << g1s << " | " << g1s << " | " << pct(g2[0]) << " / "
+    << pct(g2[1]) << " / " << pct(g2[2]) << " | | | | |\n";
   for (const auto& l : calibration_lines(r)) {
-    const auto& c = *l.c;
-    s << "| " << display_name(l.object) << " | " << l.method << " | " << l.cv << " | " << l.protocol << " | " << c.trials
-      << " | " << pct(c.x_1sd, c.trials) << " / " << pct(c.x_2sd, c.trials) << " | " << pct(c.y_1sd, c.trials) << " / "
-      << pct(c.y_2sd, c.trials) << " | " << pct(c.angle_1sd, c.trials) << " / " << pct(c.angle_2sd, c.trials) << " | "
-      << pct(c.position_1sd, c.trials) << " / " << pct(c.position_2sd, c.trials) << " | " << fixed(c.mean_sd_x_cm) << " / "
-      << fixed(c.mean_sd_y_cm) << " | " << fixed(c.mean_sd_angle_deg) << " | " << fixed(c.mean_weight) << " |\n";
+    for (int raw = 1; raw >= 0; --raw) {
+      const auto& c = raw ? l.raw : l.calibrated;
+      const int n = c.trials;
+      s << "| " << (l.object == "all" ? std::string("**all**") : display_name(l.object)) << " | " << l.method << " | "
+        << l.cv << " | " << l.protocol << " | " << (raw ? "raw" : "calibrated") << " | " << n << " | "
+        << three(c.x_1sd, c.x_2sd, c.x_3sd, n) << " | " << three(c.y_1sd, c.y_2sd, c.y_3sd, n) << " | "
+        << three(c.angle_1sd, c.angle_2sd, c.angle_3sd, n) << " | "
+        << three(c.position_1sd, c.position_2sd, c.position_3sd, n) << " | " << fixed(c.mean_sd_x_cm) << " / "
+        << fixed(c.mean_sd_y_cm) << " | " << fixed(c.mean_sd_angle_deg) << " | " << fixed(c.mean_position_scale) << " / "
+        << fixed(c.mean_angle_scale) << " | " << fixed(c.mean_weight) << " |\n";
+    }
   }
   return s.str();
 }
@@ -488,16 +559,22 @@ std::string uncertainty_calibration_markdown(const LocalizationReproduction& r) 
 std::string uncertainty_calibration_csv(const LocalizationReproduction& r) {
   std::ostringstream s;
   const auto num = [](double v) { return fixed(v, 4); };
-  s << "object,method,cv,protocol,trials,x_1sd,x_2sd,y_1sd,y_2sd,angle_1sd,angle_2sd,position_1sd,position_2sd,"
-       "mean_sd_x_cm,mean_sd_y_cm,mean_sd_angle_deg,mean_weight\n";
+  s << "object,method,cv,protocol,spread,trials,x_1sd,x_2sd,x_3sd,y_1sd,y_2sd,y_3sd,angle_1sd,angle_2sd,angle_3sd,"
+       "position_1sd,position_2sd,position_3sd,mean_sd_x_cm,mean_sd_y_cm,mean_sd_angle_deg,mean_weight,"
+       "mean_position_scale,mean_angle_scale\n";
   for (const auto& l : calibration_lines(r)) {
-    const auto& c = *l.c;
-    const int n = c.trials;
-    s << l.object << "," << l.method << "," << l.cv << "," << l.protocol << "," << n << "," << num(fraction(c.x_1sd, n))
-      << "," << num(fraction(c.x_2sd, n)) << "," << num(fraction(c.y_1sd, n)) << "," << num(fraction(c.y_2sd, n)) << ","
-      << num(fraction(c.angle_1sd, n)) << "," << num(fraction(c.angle_2sd, n)) << "," << num(fraction(c.position_1sd, n))
-      << "," << num(fraction(c.position_2sd, n)) << "," << num(c.mean_sd_x_cm) << "," << num(c.mean_sd_y_cm) << ","
-      << num(c.mean_sd_angle_deg) << "," << num(c.mean_weight) << "\n";
+    for (int raw = 1; raw >= 0; --raw) {
+      const auto& c = raw ? l.raw : l.calibrated;
+      const int n = c.trials;
+      s << l.object << "," << l.method << "," << l.cv << "," << l.protocol << "," << (raw ? "raw" : "calibrated") << ","
+        << n;
+      for (int k : {c.x_1sd, c.x_2sd, c.x_3sd, c.y_1sd, c.y_2sd, c.y_3sd, c.angle_1sd, c.angle_2sd, c.angle_3sd,
+                    c.position_1sd, c.position_2sd, c.position_3sd}) {
+        s << "," << num(fraction(k, n));
+      }
+      s << "," << num(c.mean_sd_x_cm) << "," << num(c.mean_sd_y_cm) << "," << num(c.mean_sd_angle_deg) << ","
+        << num(c.mean_weight) << "," << num(c.mean_position_scale) << "," << num(c.mean_angle_scale) << "\n";
+    }
   }
   return s.str();
 }
@@ -548,6 +625,8 @@ std::string localization_reproduction_command(const LocalizationReproductionOpti
   if (o.grip_force_n != d.grip_force_n) c += " --force " + fixed(o.grip_force_n, 1);
   if (!o.setup.params.voting.prior.from_training) c += " --angle-prior any";
   if (o.frames_per_grasp != d.frames_per_grasp) c += " --frames " + std::to_string(o.frames_per_grasp);
+  if (o.phases) c += " --phases";
+  if (o.setup.calibration_folds != d.setup.calibration_folds) c += " --calibration-folds " + std::to_string(o.setup.calibration_folds);
   if (o.regrasp_cm) {
     c += " --regrasp-cm " + fixed(*o.regrasp_cm, 1);
     if (o.regrasp_objects != d.regrasp_objects) c += " --regrasp-objects " + join(o.regrasp_objects, [](const std::string& n) { return n; });

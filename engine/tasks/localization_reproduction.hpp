@@ -43,6 +43,10 @@ struct LocalizationReproductionOptions {
   int frames_per_grasp = 1;
   std::optional<double> regrasp_cm;
   std::vector<std::string> regrasp_objects{"hammer"};
+  // Also the frames of the closing, the settling and a small lift (GraspCollectionOptions::phases),
+  // fused by the evidence protocol (their votes weighted by pressure; every phase votes, whatever
+  // evidence_setup.fuse_phases says).
+  bool phases = false;
   LocalizationSetup evidence_setup = [] {
     LocalizationSetup s;
     s.frames = io::FrameChoice::kFuse;
@@ -95,9 +99,10 @@ std::string localization_table_markdown(const LocalizationReproduction& r, Cross
 std::string localization_table_csv(const LocalizationReproduction& r, CrossValidation cv, bool evidence = false);
 
 // Calibration of the reported uncertainty (UncertaintyCalibration) per object, method, scheme
-// and protocol: Markdown with the Gaussian's rates beside it, and CSV
-// (object,method,cv,protocol,trials,x_1sd,x_2sd,y_1sd,y_2sd,angle_1sd,angle_2sd,position_1sd,position_2sd,
-//  mean_sd_x_cm,mean_sd_y_cm,mean_sd_angle_deg,mean_weight), fractions in [0, 1].
+// and protocol, raw and calibrated spread, then every object pooled (object "all"): Markdown
+// with the Gaussian's rates beside it, and CSV (object,method,cv,protocol,spread,trials,
+// x_1sd,x_2sd,x_3sd,y_1sd,...,position_3sd,mean_sd_x_cm,mean_sd_y_cm,mean_sd_angle_deg,mean_weight,
+// mean_position_scale,mean_angle_scale), fractions in [0, 1].
 std::string uncertainty_calibration_markdown(const LocalizationReproduction& r);
 std::string uncertainty_calibration_csv(const LocalizationReproduction& r);
 

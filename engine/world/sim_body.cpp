@@ -2,6 +2,9 @@
 
 #include <LinearMath/btConvexHullComputer.h>
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -86,6 +89,54 @@ std::unique_ptr<btCollisionShape> make_child(const ObjectPart& p) {
   return s;
 }
 
+// The principal frame (origin at the centre of mass, axes along the principal axes, in the body
+// frame) and principal moments of a body with mesh parts: each mesh contributes its mass, centre
+// and tensor from its triangles (divergence theorem, scene::MeshPartInfo) once, through the piece
+// that owns it; the other pieces of a mesh add nothing of their own; primitive parts contribute
+// Bullet's own inertia of their shape, as calculatePrincipalAxisTransform would take it.
+void mesh_principal_axes(const std::vector<ObjectPart>& parts,
+                         const std::vector<std::unique_ptr<btCollisionShape>>& shapes, btTransform& principal,
+                         btVector3& inertia) {
+  struct Mass {
+    double m;
+    Eigen::Vector3d c;
+    Eigen::Matrix3d tensor;  // about c, body-frame axes
+  };
+  std::vector<Mass> masses;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const ObjectPart& p = parts[i];
+    const Eigen::Matrix3d r = p.pose.linear();
+    if (p.mesh) {
+      if (!p.mesh_owner) continue;
+      masses.push_back({p.mesh->mass_kg, p.pose * p.mesh->com_in_owner_m, r * p.mesh->inertia_in_owner_kg_m2 * r.transpose()});
+      continue;
+    }
+    btVector3 local(0, 0, 0);
+    shapes[i]->calculateLocalInertia(p.mass_kg, local);
+    masses.push_back({p.mass_kg, p.pose.translation(), r * to_eigen(local).asDiagonal() * r.transpose()});
+  }
+  double total = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  for (const Mass& m : masses) {
+    total += m.m;
+    com += m.m * m.c;
+  }
+  com /= total;
+  Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
+  for (const Mass& m : masses) {
+    const Eigen::Vector3d d = m.c - com;  // parallel axes
+    tensor += m.tensor + m.m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (tensor + tensor.transpose()));
+  Eigen::Matrix3d axes = eig.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);  // a rotation, not a reflection
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  frame.linear() = axes;
+  frame.translation() = com;
+  principal = to_bt(frame);
+  inertia = to_bt(Eigen::Vector3d(eig.eigenvalues()));
+}
+
 }  // namespace
 
 std::unique_ptr<SimBody> make_body(std::string name, BodyKind kind, std::vector<ObjectPart> parts,
@@ -110,7 +161,11 @@ std::unique_ptr<SimBody> make_body(std::string name, BodyKind kind, std::vector<
   btTransform principal;
   principal.setIdentity();
   btVector3 inertia(0, 0, 0);
-  if (dynamic) {
+  const bool has_mesh = std::any_of(b->parts.begin(), b->parts.end(), [](const ObjectPart& p) { return p.mesh_owner; });
+  if (dynamic && has_mesh) {
+    // The mesh's own inertia, not Bullet's estimate from its convex pieces (their bounding boxes).
+    mesh_principal_axes(b->parts, b->child_shapes, principal, inertia);
+  } else if (dynamic) {
     std::vector<btScalar> masses;
     for (const auto& p : b->parts) masses.push_back(p.mass_kg);
     frame_compound.calculatePrincipalAxisTransform(masses.data(), principal, inertia);

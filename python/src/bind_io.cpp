@@ -121,6 +121,34 @@ py::dict recording_dict(const io::Recording& rec) {
     const auto& adc = rec.frames[i].sensors.adc;
     return adc.size() > k ? adc[k] : 0;
   });
+  // Shear channels (sensors with shear): (n, pads, rows, cols, 2) and (n, 2, 2); None without.
+  const bool shear = n > 0 && rec.frames.front().sensors.shear_n.cols() == layout.total_cells();
+  if (shear) {
+    const int pads = layout.pad_count();
+    py::array_t<double> s({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(pads),
+                           static_cast<py::ssize_t>(layout.pads[0].rows), static_cast<py::ssize_t>(layout.pads[0].cols),
+                           py::ssize_t{2}});
+    py::array_t<double> friction({static_cast<py::ssize_t>(n), py::ssize_t{2}, py::ssize_t{2}});
+    const auto cells = static_cast<std::size_t>(layout.total_cells());
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& f = rec.frames[i].sensors;
+      for (std::size_t k = 0; k < cells; ++k) {
+        const bool has = f.shear_n.cols() == static_cast<Eigen::Index>(cells);
+        for (int a = 0; a < 2; ++a) {
+          s.mutable_data()[(i * cells + k) * 2 + static_cast<std::size_t>(a)] =
+              has ? f.shear_n(a, static_cast<Eigen::Index>(k)) : std::numeric_limits<double>::quiet_NaN();
+        }
+      }
+      for (int p = 0; p < 2; ++p) {
+        for (int a = 0; a < 2; ++a) friction.mutable_data()[i * 4 + static_cast<std::size_t>(2 * p + a)] = f.friction_force_n[static_cast<std::size_t>(p)][a];
+      }
+    }
+    out["shear_n"] = s;
+    out["friction_force_n"] = friction;
+  } else {
+    out["shear_n"] = py::none();
+    out["friction_force_n"] = py::none();
+  }
   return out;
 }
 
@@ -194,7 +222,8 @@ void bind_io(py::module_& m) {
       "collect_grasps",
       [](const std::string& object, int count, std::optional<std::string> out, double force_n,
          std::optional<double> offset_cm, std::optional<double> angle_min_deg, std::optional<double> angle_max_deg,
-         int frames, const std::string& scene, long long seed, std::optional<std::function<void(int, int)>> progress) {
+         int frames, const std::string& scene, long long seed, std::optional<std::function<void(int, int)>> progress,
+         std::optional<std::string> sensor) {
         const std::string where = "tactus.io.collect_grasps";
         const auto model = scene::load_object(object);
         tasks::GraspCollectionOptions o;
@@ -205,7 +234,8 @@ void bind_io(py::module_& m) {
         if (angle_max_deg) o.angle_max_deg = checked_number(where, "angle_max_deg", *angle_max_deg, -360.0, 360.0);
         o.frames = static_cast<int>(checked_integer(where, "frames", frames, 1, 100));
         checked_integer(where, "seed", seed, 0, std::numeric_limits<long long>::max());
-        const auto base = scene::load_scene(scene);
+        auto base = scene::load_scene(scene);
+        if (sensor) base = scene_with_sensor(std::move(base), *sensor, where);
         io::GraspDataset d;
         {
           py::gil_scoped_release release;
@@ -224,8 +254,10 @@ void bind_io(py::module_& m) {
       py::arg("object"), py::arg("count"), py::arg("out") = py::none(), py::arg("force_n") = 15.0,
       py::arg("offset_cm") = py::none(), py::arg("angle_min_deg") = py::none(), py::arg("angle_max_deg") = py::none(),
       py::arg("frames") = 1, py::arg("scene") = "grasp", py::arg("seed") = 0, py::arg("progress") = py::none(),
+      py::arg("sensor") = py::none(),
       "Collects a grasp dataset as `tactus-headless grasps` does (same code, options and ranges; out= writes\n"
-      "the same bytes). progress(done, total) is called with the GIL held; the grasps run without it.");
+      "the same bytes). progress(done, total) is called with the GIL held; the grasps run without it.\n"
+      "sensor: None (the scene's) or a preset name / sensor file path, as tactus.Scene.with_sensor.");
 }
 
 }  // namespace tactus::python

@@ -48,6 +48,8 @@ struct MethodOptions {
   std::optional<int> icp_starts;
   std::optional<double> icp_weight;
   std::optional<int> icp_iterations, codebook, particles;
+  int calibration_folds = 5, calibration_trials = 20;
+  std::optional<std::string> fuse_phases;
 };
 
 MethodOptions options_from(const py::kwargs& kw, const std::string& where) {
@@ -73,11 +75,15 @@ MethodOptions options_from(const py::kwargs& kw, const std::string& where) {
     else if (k == "icp_iterations") o.icp_iterations = value.cast<int>();
     else if (k == "codebook") o.codebook = value.cast<int>();
     else if (k == "particles") o.particles = value.cast<int>();
+    else if (k == "calibration_folds") o.calibration_folds = value.cast<int>();
+    else if (k == "calibration_trials") o.calibration_trials = value.cast<int>();
+    else if (k == "fuse_phases") o.fuse_phases = value.cast<std::string>();
     else {
       throw py::type_error(where + ": unknown option '" + k +
                            "' (allowed: threshold_kpa, frames, explore, neighbors, bandwidth_cm, bandwidth_deg, relative_pose, "
                            "grid_rotations, mean_shift_starts, angle_prior, angle_margin_deg, angle_gap_deg, icp_init, "
-                           "icp_starts, icp_weight, icp_iterations, codebook, particles)");
+                           "icp_starts, icp_weight, icp_iterations, codebook, particles, calibration_folds, calibration_trials, "
+                           "fuse_phases)");
     }
     } catch (const py::cast_error&) {
       throw py::type_error(where + ": " + k + ": wrong type " + std::string(py::str(py::type::of(value).attr("__name__"))));
@@ -113,6 +119,24 @@ tasks::LocalizationSetup setup_from(const MethodOptions& o, loc::Method method, 
   s.features.threshold_kpa = checked_number(where, "threshold_kpa", o.threshold_kpa, 0.0, 1000.0);
   s.frames = io::frame_choice_from_name(choice(where, "frames", o.frames, {"last", "mean", "fuse"}));
   s.explore = o.explore;
+  s.calibration_folds = static_cast<int>(checked_integer(where, "calibration_folds", o.calibration_folds, 0, 100));
+  s.calibration_trials = static_cast<int>(checked_integer(where, "calibration_trials", o.calibration_trials, 1, 100000));
+  if (o.fuse_phases) {
+    if (s.frames != io::FrameChoice::kFuse) value_error(where + ": fuse_phases needs frames='fuse'");
+    s.fuse_phases.clear();
+    std::size_t start = 0;
+    const std::string& list = *o.fuse_phases;
+    while (start <= list.size()) {
+      const std::size_t end = std::min(list.find(',', start), list.size());
+      const std::string name = list.substr(start, end - start);
+      try {
+        s.fuse_phases.push_back(io::frame_phase_from_name(name));
+      } catch (const InputError& e) {
+        value_error(where + ": fuse_phases: " + e.what());
+      }
+      start = end + 1;
+    }
+  }
   auto& v = s.params.voting;
   v.neighbors = static_cast<int>(checked_integer(where, "neighbors", o.neighbors.value_or(5), 1, 1000));
   v.use_patch_orientation = choice(where, "relative_pose", o.relative_pose.value_or("patch"), {"patch", "hand"}) == "patch";

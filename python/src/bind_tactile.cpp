@@ -74,11 +74,30 @@ void bind_tactile(py::module_& m) {
 
   t.def(
       "read_frames_csv",
-      [](const std::filesystem::path& path) {
+      [](const std::filesystem::path& path, bool with_shear) -> py::tuple {
         const io::TactileCsv csv = io::read_tactile_csv(path);
-        return py::make_tuple(csv.series.t_s, frames_result(csv.series.frames, py::none()), PyLayout{csv.series.layout});
+        py::tuple out = py::make_tuple(csv.series.t_s, frames_result(csv.series.frames, py::none()), PyLayout{csv.series.layout});
+        if (!with_shear) return out;
+        py::object shear = py::none();
+        if (csv.shear) {
+          // (n, cells, 2): x and y of each cell, as TactileFrame.shear_n flattened over the pads.
+          const auto n = static_cast<py::ssize_t>(csv.series.size());
+          const auto cells = static_cast<py::ssize_t>(csv.series.cells());
+          py::array_t<double> a({n, cells, py::ssize_t{2}});
+          double* d = a.mutable_data();
+          for (py::ssize_t f = 0; f < n; ++f) {
+            for (py::ssize_t k = 0; k < cells; ++k) {
+              d[(f * cells + k) * 2] = csv.shear->x_n(k, f);
+              d[(f * cells + k) * 2 + 1] = csv.shear->y_n(k, f);
+            }
+          }
+          shear = a;
+        }
+        return py::make_tuple(py::object(out[0]), py::object(out[1]), py::object(out[2]), shear);
       },
-      py::arg("path"), "A frames CSV (t, p0_r0_c0, ...) as (t (n,), frames (n, cells), Layout), checked as the CLI does.");
+      py::arg("path"), py::arg("with_shear") = false,
+      "A frames CSV (t, p0_r0_c0, ...) as (t (n,), frames (n, cells), Layout), checked as the CLI does.\n"
+      "with_shear=True adds a fourth item: the shear columns (shear_x_p0_r0_c0, ...) as (n, cells, 2) N, or None.");
 
   t.def(
       "similarity",

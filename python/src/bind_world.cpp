@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "algorithms/common/error.hpp"
 #include "engine/scene/scene_spec.hpp"
+#include "engine/sensors/sensor_file.hpp"
 #include "engine/sensors/tactile_sensor.hpp"
 #include "engine/tasks/grasp.hpp"
 #include "engine/world/world.hpp"
@@ -103,6 +105,21 @@ py::array_t<T> readonly_view(std::vector<py::ssize_t> shape, const T* data, cons
 
 }  // namespace
 
+scene::SceneSpec scene_with_sensor(scene::SceneSpec spec, const std::string& sensor, const std::string& where) {
+  try {
+    sensors::apply_sensor(sensors::load_sensor(sensor), spec.tactile);
+  } catch (const InputError& e) {
+    value_error(where + ": sensor: " + e.what());
+  }
+  // The file's scan rate, as a scene naming the sensor without [sensor] rate_hz.
+  if (spec.tactile.rate_hz > spec.physics.rate_hz) {
+    value_error(where + ": sensor: its scan rate_hz (" + std::to_string(spec.tactile.rate_hz) +
+                ") exceeds the scene's physics rate_hz (" + std::to_string(spec.physics.rate_hz) + ")");
+  }
+  spec.sensor_rate_hz = spec.tactile.rate_hz;
+  return spec;
+}
+
 std::shared_ptr<PyFrame> PyFrame::snapshot(const sensors::TactileFrame& f) {
   auto out = std::make_shared<PyFrame>();
   out->frame = f;
@@ -187,9 +204,20 @@ void bind_world(py::module_& m) {
                                for (const auto& o : s.objects) names.push_back(o.model.name);
                                return names;
                              })
+      .def(
+          "with_sensor",
+          [](const scene::SceneSpec& s, const std::string& sensor) { return scene_with_sensor(s, sensor, "tactus.Scene.with_sensor"); },
+          py::arg("sensor"),
+          "A copy of the scene with another tactile sensor on both pads: a preset of assets/sensors\n"
+          "(tactus.sensor_names(): thesis-8x8, fine-16x16, triaxial-4x4) or a path to a sensor file\n"
+          "(docs/sensors.md), as `[tactile] sensor = ...` in the scene file; its scan rate becomes the\n"
+          "scene's sensor rate. ValueError naming the known presets for an unknown name.")
+      .def_property_readonly("sensor", [](const scene::SceneSpec& s) { return s.tactile.sensor_name; },
+                             "name of the scene's tactile sensor (thesis-8x8 unless it chose another)")
       .def("__repr__", [](const scene::SceneSpec& s) { return "Scene('" + s.name + "')"; });
 
   m.def("object_names", &scene::object_names, "Names of the shipped objects (assets/objects).");
+  m.def("sensor_names", &sensors::sensor_names, "Names of the shipped sensor presets (assets/sensors).");
 
   // ---------------------------------------------------------------- Layout
   py::class_<PyLayout>(m, "Layout", "The geometry of a sensor's pads (immutable): cell (r, c) of pad p at flat index\n"
@@ -296,6 +324,27 @@ void bind_world(py::module_& m) {
             return readonly_view<double>({2}, f.frame.normal_force_n.data(), self);
           },
           "float64 (2,) solver's normal contact force on each pad, N (simulator ground truth); read-only view")
+      .def_property_readonly(
+          "has_shear", [](const PyFrame& f) { return f.frame.shear_n.cols() > 0; },
+          "True for sensors with shear channels ([shear] enabled, e.g. triaxial-4x4)")
+      .def_property_readonly(
+          "shear_n",
+          [](py::object self) -> py::object {
+            auto& f = self.cast<PyFrame&>();
+            if (f.frame.shear_n.cols() == 0) return py::none();
+            auto shape = f.image_shape("shear_n");
+            shape.push_back(2);
+            return readonly_view<double>(shape, f.frame.shear_n.data(), self);
+          },
+          "float64 (pads, rows, cols, 2) each taxel's tangential force (hand-plane x, y), N: its share of the\n"
+          "pad's friction force by pressure (docs/sensors.md); None without shear channels; read-only view")
+      .def_property_readonly(
+          "friction_force_n",
+          [](py::object self) {
+            auto& f = self.cast<PyFrame&>();
+            return readonly_view<double>({2, 2}, f.frame.friction_force_n[0].data(), self);
+          },
+          "float64 (2, 2) each pad's friction force from the solver (hand-plane x, y), N (ground truth); read-only view")
       .def(
           "pad_pressure_kpa",
           [](py::object self, int pad) {
@@ -386,18 +435,22 @@ void bind_world(py::module_& m) {
       m, "World",
       "The simulated world of one scene (fixed-step Bullet, 1 kHz by default) with the gripper and its tactile\n"
       "sensor. The same scene and seed give the same states, as in the CLI.")
-      .def(py::init([](const py::object& scene, long long seed) {
+      .def(py::init([](const py::object& scene, long long seed, std::optional<std::string> sensor) {
              checked_integer("tactus.World", "seed", seed, 0, std::numeric_limits<long long>::max());
+             scene::SceneSpec spec;
              if (py::isinstance<py::str>(scene)) {
-               return std::make_shared<PyWorld>(scene::load_scene(scene.cast<std::string>()), static_cast<std::uint64_t>(seed));
+               spec = scene::load_scene(scene.cast<std::string>());
+             } else if (py::isinstance<scene::SceneSpec>(scene)) {
+               spec = scene.cast<const scene::SceneSpec&>();
+             } else {
+               throw py::type_error("tactus.World: scene must be a tactus.Scene or a scene name/path (str), got " +
+                                    std::string(py::str(py::type::of(scene).attr("__name__"))));
              }
-             if (py::isinstance<scene::SceneSpec>(scene)) {
-               return std::make_shared<PyWorld>(scene.cast<const scene::SceneSpec&>(), static_cast<std::uint64_t>(seed));
-             }
-             throw py::type_error("tactus.World: scene must be a tactus.Scene or a scene name/path (str), got " +
-                                  std::string(py::str(py::type::of(scene).attr("__name__"))));
+             if (sensor) spec = scene_with_sensor(std::move(spec), *sensor, "tactus.World");
+             return std::make_shared<PyWorld>(spec, static_cast<std::uint64_t>(seed));
            }),
-           py::arg("scene"), py::arg("seed") = 0)
+           py::arg("scene"), py::arg("seed") = 0, py::arg("sensor") = py::none(),
+           "sensor: None (the scene's) or a preset name / sensor file path, as Scene.with_sensor.")
       .def(
           "step",
           [](PyWorld& w, long long n) {
@@ -511,7 +564,7 @@ void bind_world(py::module_& m) {
   m.def(
       "_grasp",
       [](const std::string& object, double x_cm, double y_cm, double angle_deg, double force_n, double settle_s,
-         long long seed) {
+         long long seed, std::optional<std::string> sensor) {
         tasks::GraspRequest req;
         req.object = scene::load_object(object);
         req.pose.x_cm = checked_number("tactus.grasp", "x_cm", x_cm, -30.0, 30.0);
@@ -520,10 +573,12 @@ void bind_world(py::module_& m) {
         req.grip_force_n = checked_number("tactus.grasp", "force_n", force_n, 0.5, 200.0);
         req.settle_s = checked_number("tactus.grasp", "settle_s", settle_s, 0.0, 10.0);
         checked_integer("tactus.grasp", "seed", seed, 0, std::numeric_limits<long long>::max());
+        scene::SceneSpec base = scene::load_scene("grasp");  // as perform_grasp(req, seed)
+        if (sensor) base = scene_with_sensor(std::move(base), *sensor, "tactus.grasp");
         tasks::GraspSession session;
         {
           py::gil_scoped_release release;
-          session = tasks::perform_grasp(req, static_cast<std::uint64_t>(seed));
+          session = tasks::perform_grasp(base, req, static_cast<std::uint64_t>(seed));
         }
         py::dict out;
         out["object"] = req.object.name;
@@ -538,7 +593,7 @@ void bind_world(py::module_& m) {
         return out;
       },
       py::arg("object"), py::arg("x_cm"), py::arg("y_cm"), py::arg("angle_deg"), py::arg("force_n") = 15.0,
-      py::arg("settle_s") = 0.5, py::arg("seed") = 0);
+      py::arg("settle_s") = 0.5, py::arg("seed") = 0, py::arg("sensor") = py::none());
 }
 
 }  // namespace tactus::python

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "engine/scene/scene_spec.hpp"
@@ -55,5 +56,9 @@ struct PyFrame {
   int pads = 0, rows = 0, cols = 0;
   bool uniform = true;
 };
+
+// A copy of `spec` with `sensor` (a preset of assets/sensors or a sensor file path) on both pads, as
+// `[tactile] sensor = ...` in a scene file; ValueError "WHERE: sensor: ..." naming the known presets.
+scene::SceneSpec scene_with_sensor(scene::SceneSpec spec, const std::string& sensor, const std::string& where);
 
 }  // namespace tactus::python

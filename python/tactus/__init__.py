@@ -17,7 +17,7 @@ if not _os.environ.get("TACTUS_ASSETS_DIR") and _os.path.isdir(_packaged_assets)
     _os.environ["TACTUS_ASSETS_DIR"] = _packaged_assets
 
 from . import _core  # noqa: E402
-from ._core import Body, Gripper, Layout, Pose, Scene, TactileFrame, World, object_names  # noqa: E402
+from ._core import Body, Gripper, Layout, Pose, Scene, TactileFrame, World, object_names, sensor_names  # noqa: E402
 from ._world import GraspResult, grasp  # noqa: E402
 from .learning import learn  # noqa: E402
 from ._env_registration import register_all as _register_envs  # noqa: E402
@@ -26,7 +26,7 @@ _register_envs()  # gymnasium.make("tactus/TactileScrape-v0") after `import tact
 
 __all__ = [
     "Body", "Gripper", "GraspResult", "Layout", "Pose", "Scene", "TactileFrame", "World",
-    "grasp", "learn", "object_names",
+    "grasp", "learn", "object_names", "sensor_names",
 ]
 __version__ = "0.1.0"
 

@@ -45,6 +45,9 @@ class Recording:
     target_position_m: np.ndarray
     target_quat_wxyz: np.ndarray
     object_in_hand: np.ndarray   # (n, 3) x_cm, y_cm, angle_deg; NaN where nothing was held
+    # Shear channels (sensors with shear, e.g. triaxial-4x4; docs/sensors.md), None without:
+    shear_n: "np.ndarray | None" = None           # (n, pads, rows, cols, 2) each taxel's tangential force, x, y, N
+    friction_force_n: "np.ndarray | None" = None  # (n, 2, 2) each pad's friction force (solver), x, y, N
     extra: dict = field(default_factory=dict)
 
     def __len__(self):
@@ -79,6 +82,16 @@ def _frames_table(d):
             for c in range(cols_):
                 cols[f"p{pad}_r{r}_c{c}"] = flat[:, k]
                 k += 1
+    # Shear as the tactile CSV names it (shear_x_p0_r0_c0, ..., shear_y_...), after the pressures.
+    if d.get("shear_n") is not None:
+        s = d["shear_n"].reshape(n, -1, 2)
+        for i, axis in enumerate("xy"):
+            k = 0
+            for pad in range(pads):
+                for r in range(rows):
+                    for c in range(cols_):
+                        cols[f"shear_{axis}_p{pad}_r{r}_c{c}"] = s[:, k, i]
+                        k += 1
     return pd.DataFrame(cols)
 
 
@@ -86,7 +99,9 @@ def read_recording(path):
     """Reads a recording with the engine's reader (as the CLI and the studio do) and returns a
     Recording: `frames` is a pandas DataFrame with columns t, opening_m, hand_x_m .. hand_qz,
     target_x_m .. target_qz, object_x_cm, object_y_cm, object_angle_deg, normal_force_{0,1}_n,
-    accel_{0,1}_{x,y,z}_g and p{pad}_r{row}_c{col} (kPa); the arrays are numpy."""
+    accel_{0,1}_{x,y,z}_g, p{pad}_r{row}_c{col} (kPa) and, for sensors with shear channels,
+    shear_x_p{pad}_r{row}_c{col} and shear_y_... (N): `frames.to_csv(path, index=False)` is a frames CSV
+    that `tactus-headless pca/similarity/phases --channels both` read. The arrays are numpy."""
     d = _core.io._read_recording(str(path))
     return Recording(path=str(path), header=d["header"], layout=d["layout"], truncated=d["truncated"],
                      version=d["version"], complete=d["complete"], completeness=d["completeness"], end=d["end"],
@@ -94,13 +109,15 @@ def read_recording(path):
                      opening_m=d["opening_m"], accel_g=d["accel_g"], normal_force_n=d["normal_force_n"],
                      hand_position_m=d["hand_position_m"], hand_quat_wxyz=d["hand_quat_wxyz"],
                      target_position_m=d["target_position_m"], target_quat_wxyz=d["target_quat_wxyz"],
-                     object_in_hand=d["object_in_hand"])
+                     object_in_hand=d["object_in_hand"], shear_n=d["shear_n"], friction_force_n=d["friction_force_n"])
 
 
 def collect_grasps(object, count, out=None, force_n=15.0, offset_cm=None, angle_min_deg=None, angle_max_deg=None,
-                   frames=1, scene="grasp", seed=0, progress=None):
+                   frames=1, scene="grasp", seed=0, progress=None, sensor=None):
     """Collects a grasp dataset as `tactus-headless grasps --object OBJECT --count N` does (same code,
     ranges and defaults; `out` gets the same bytes) and returns it as a GraspDataset. The grasps run
-    without the GIL; progress(done, total) is called with it."""
+    without the GIL; progress(done, total) is called with it. sensor: None (the scene's) or a preset
+    name (tactus.sensor_names()) or sensor file path, as tactus.Scene.with_sensor."""
     return _core.io.collect_grasps(object, count, None if out is None else os.fspath(out), force_n, offset_cm,
-                                   angle_min_deg, angle_max_deg, frames, os.fspath(scene), seed, progress)
+                                   angle_min_deg, angle_max_deg, frames, os.fspath(scene), seed, progress,
+                                   None if sensor is None else os.fspath(sensor))

@@ -149,6 +149,10 @@ def test_localization_equals_cli(tmp_path):
     cli_inf = cli_json("localize", "infer", "--model", tmp_path / "cli_model.json", "--data", data)
     py_inf = tactus.localization.infer(str(tmp_path / "cli_model.json"), str(data))
     assert py_inf == cli_inf
+    # The model file carries its spread scale (inner cross-validation at fit); infer applies it and says so.
+    assert py_fit["spread_scale"]["folds"] == 5 and py_fit["spread_scale"]["trials"] == 20
+    assert py_inf["spread_scale"]["source"] == "model file"
+    assert py_inf["spread_scale"]["position"] == py_fit["spread_scale"]["position"]
 
     msg = cli_error("localize", "--data", data, "--method", "icp", "--cv", "loo", "--codebook", 5)
     with pytest.raises(ValueError) as e:

@@ -84,6 +84,23 @@ TEST(LocalizationController, AGraspShowsTheEllipseAndAngleSpreadOfItsModes) {
   EXPECT_GT(best.weight, 0.0);
   EXPECT_LE(best.weight, 1.0);
   EXPECT_EQ(best.outline_m.size(), 32u);
+
+  // The studio's model carries the calibrated spread, as `localize fit` stores it, and the ellipses
+  // are those of the scaled covariance: the raw ones times the position factor, the angle spread
+  // times the angle factor.
+  const auto model = L.model(localization::Method::kVoting);
+  ASSERT_TRUE(model->spread_scale.has_value());
+  EXPECT_GT(model->spread_scale->folds, 0);
+  EXPECT_GT(model->spread_scale->trials, 0);
+  io::LocalizationModelFile raw_model = *model;
+  raw_model.spread_scale.reset();
+  const auto scaled = mode_ellipses(localize_frame(*model, shown.frame.pressure, 7));
+  const auto raw = mode_ellipses(localize_frame(raw_model, shown.frame.pressure, 7));
+  ASSERT_EQ(scaled.size(), raw.size());
+  ASSERT_FALSE(raw.empty());
+  EXPECT_NEAR(scaled.front().semi_major_m, raw.front().semi_major_m * model->spread_scale->position, 1e-12);
+  EXPECT_NEAR(scaled.front().semi_minor_m, raw.front().semi_minor_m * model->spread_scale->position, 1e-12);
+  EXPECT_NEAR(scaled.front().angle_spread_rad, raw.front().angle_spread_rad * model->spread_scale->angle, 1e-12);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // the background gives the same file as `skill build`'s code path; a skill run in the studio's own
 // world gives the reward of tasks::EpisodeRunner; background REPS reports a reward history equal
 // to learn_feedback's, and stops when asked.
+// tactus-test-labels: one-process
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -21,18 +21,15 @@
 
 #include "engine/io/recording.hpp"
 
+#include "tests/app/smoke/shell.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kSource = fs::path(TACTUS_TEST_DATA_DIR).parent_path().parent_path();  // tests/data -> repo
-
-int shell(const std::string& cmd) {
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-bool have(const char* program) { return shell(std::string("command -v ") + program + " > /dev/null 2>&1") == 0; }
+using tactus::smoke::have;
+using tactus::smoke::kSource;
+using tactus::smoke::shell;
 
 // A private Xvfb (1280 x 800) whose display number the server picks itself: parallel test runs, and
 // other people's xvfb-run, never share a display with this one.

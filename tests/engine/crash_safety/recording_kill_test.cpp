@@ -100,11 +100,24 @@ TEST(RecordingKill, TeachKilledWhileRecordingKeepsEveryFlushedFrame) {
   const std::string text = slurp(last);
   const io::Recording b = io::read_recording(last);
   EXPECT_EQ(b.header.task, "scrape");
-  if (last == second) EXPECT_GE(static_cast<long>(b.frames.size()), seen_second);
+  if (b.end) {
+    // On a fast machine the kill can land after a recording's closing line and before the next
+    // file exists: then the last file is complete, like the ones before it (and the poll may have
+    // counted its closing line as a frame).
+    if (last == second) {
+      EXPECT_GE(static_cast<long>(b.frames.size()) + 1, seen_second);
+    }
+    EXPECT_EQ(io::completeness(b), "complete") << names.back();
+    EXPECT_EQ(b.end->frames, static_cast<long long>(b.frames.size())) << names.back();
+    expect_consecutive(b, names.back());
+    return;
+  }
+  if (last == second) {
+    EXPECT_GE(static_cast<long>(b.frames.size()), seen_second);
+  }
   EXPECT_EQ(static_cast<long>(b.frames.size()), count_lines(text) - 1);  // every complete line is a frame
   EXPECT_EQ(b.truncated, !text.empty() && text.back() != '\n');
   // No closing line: the readers say it was killed, and how far it got.
-  EXPECT_FALSE(b.end);
   char expected_state[96];
   std::snprintf(expected_state, sizeof expected_state, "incomplete: killed after %zu frames, %.2f s", b.frames.size(),
                 b.frames.empty() ? 0.0 : b.frames.back().sensors.t);

@@ -9,6 +9,9 @@
 #include "algorithms/common/angles.hpp"
 #include "algorithms/common/error.hpp"
 #include "dataset_fixture.hpp"
+#include "engine/scene/object_model.hpp"
+#include "engine/scene/scene_spec.hpp"
+#include "engine/tasks/grasp_collection.hpp"
 
 namespace tactus {
 namespace {
@@ -150,6 +153,110 @@ TEST(GraspDatasetExploration, ARegraspThatShowsTheHandlesEndResolvesWhereAlongIt
   EXPECT_LT(both.mean_position_error_cm, 0.75 * single.mean_position_error_cm)
       << "single " << single.mean_position_error_cm << " cm, with the re-grasp " << both.mean_position_error_cm << " cm";
   EXPECT_LT(both.mean_position_error_cm, 1.5);
+}
+
+}  // namespace
+}  // namespace tactus
+
+namespace tactus {
+namespace {
+
+TEST(GraspDatasetPhases, PhasesSurviveTheFileAndTheThesisImageIsTheLastRestFrame) {
+  io::GraspDataset d = test::synthetic_dataset("tapered-handle", 1, 2);
+  io::GraspRecord& g = d.grasps[0];
+  const TactileImage rest = g.frames[0].pressure;
+  TactileImage weak = rest;
+  weak.pressure_kpa *= 0.25;
+  io::GraspFrame closing{0.1, weak, std::nullopt, scene::InHandPose{1.0, 2.0, 3.0}};
+  closing.phase = io::FramePhase::kClosing;
+  io::GraspFrame lift{0.9, weak, std::nullopt, std::nullopt};
+  lift.phase = io::FramePhase::kLift;
+  g.frames.insert(g.frames.begin(), closing);
+  g.frames.push_back(lift);
+  const io::GraspDataset back = io::parse_grasp_dataset(io::format_grasp_dataset(d), "mem");
+  const auto& b = back.grasps[0];
+  ASSERT_EQ(b.frames.size(), 3u);
+  EXPECT_EQ(b.frames[0].phase, io::FramePhase::kClosing);
+  EXPECT_EQ(b.frames[1].phase, io::FramePhase::kRest);
+  EXPECT_EQ(b.frames[2].phase, io::FramePhase::kLift);
+  ASSERT_TRUE(b.frames[0].true_pose.has_value());
+  EXPECT_EQ(b.frames[0].true_pose->y_cm, 2.0);
+  // The thesis's image (last, mean) is the rest frame, not the weak lift frame after it.
+  EXPECT_TRUE(io::grasp_image(b, io::FrameChoice::kLast).pressure_kpa.isApprox(rest.pressure_kpa));
+  EXPECT_TRUE(io::grasp_image(b, io::FrameChoice::kMean).pressure_kpa.isApprox(rest.pressure_kpa));
+  // Fused with every phase: the closing and the lift frame vote at a quarter of the rest frame's
+  // weight. By default only the rest frame votes (fuse_phases {rest}, the more accurate choice).
+  tasks::LocalizationSetup fuse;
+  fuse.frames = io::FrameChoice::kFuse;
+  const auto rest_only = tasks::grasp_observed_parts(b, fuse);
+  ASSERT_EQ(rest_only.size(), 1u);
+  EXPECT_EQ(rest_only[0].weight, 1.0);
+  fuse.fuse_phases = {io::FramePhase::kClosing, io::FramePhase::kSettling, io::FramePhase::kRest, io::FramePhase::kLift};
+  const auto parts = tasks::grasp_observed_parts(b, fuse);
+  ASSERT_EQ(parts.size(), 3u);
+  EXPECT_NEAR(parts[0].weight, 0.25, 1e-9);
+  EXPECT_EQ(parts[1].weight, 1.0);
+  EXPECT_NEAR(parts[2].weight, 0.25, 1e-9);
+}
+
+TEST(GraspDatasetPhases, BadPhasesAreNamedErrors) {
+  const io::GraspDataset d = test::synthetic_dataset("tapered-handle", 1, 2);
+  const std::string text = io::format_grasp_dataset(d);
+  const auto expect_error = [&](const std::string& from, const std::string& to, const std::string& what) {
+    std::string bad = text;
+    const auto at = bad.find(from);
+    ASSERT_NE(at, std::string::npos);
+    bad.replace(at, from.size(), to);
+    try {
+      io::parse_grasp_dataset(bad, "g.jsonl");
+      ADD_FAILURE() << "accepted " << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  expect_error("\"pressure_kpa\"", "\"phase\":\"squeeze\",\"pressure_kpa\"", "frames[0].phase: unknown frame phase 'squeeze'; choose closing|settling|rest|lift");
+  expect_error("\"pressure_kpa\"", "\"phase\":3,\"pressure_kpa\"", "frames[0].phase: expected one of");
+  expect_error("\"pressure_kpa\"", "\"true_pose\":{\"x_cm\":0,\"y_cm\":0,\"angle_deg\":0},\"pressure_kpa\"", "frames[0].true_pose: only with a hand_pose or on a closing");
+}
+
+TEST(GraspDatasetPhases, CollectionRecordsClosingSettlingRestAndLiftInOrder) {
+  tasks::GraspCollectionOptions o;
+  o.count = 1;
+  o.frames = 2;
+  const auto object = scene::load_object("screwdriver");
+  const io::GraspDataset plain = tasks::collect_grasps(scene::load_scene("grasp"), object, o, 5);
+  o.phases = true;
+  const io::GraspDataset phased = tasks::collect_grasps(scene::load_scene("grasp"), object, o, 5);
+  const auto& g = phased.grasps[0];
+  // 0.25 s of closing and 0.5 s of settling at 50 frames per second, 2 rest frames, 0.3 s of lift.
+  int count[4] = {0, 0, 0, 0};
+  int last_phase = 0;
+  for (const auto& f : g.frames) {
+    const int p = static_cast<int>(f.phase);
+    EXPECT_GE(p, last_phase) << "phases out of order";
+    last_phase = p;
+    ++count[p];
+    EXPECT_EQ(f.true_pose.has_value(), f.phase != io::FramePhase::kRest);
+  }
+  EXPECT_GE(count[0], 11);
+  EXPECT_LE(count[0], 13);
+  EXPECT_GE(count[1], 24);
+  EXPECT_LE(count[1], 26);
+  EXPECT_EQ(count[2], 2);
+  EXPECT_GE(count[3], 14);
+  // The physics up to the rest frames is the grasp without phases: the same settled pose (the
+  // rest frames come at most one frame period apart, with the object at rest).
+  ASSERT_TRUE(g.true_pose && plain.grasps[0].true_pose);
+  EXPECT_NEAR(g.true_pose->x_cm, plain.grasps[0].true_pose->x_cm, 0.01);
+  EXPECT_NEAR(g.true_pose->y_cm, plain.grasps[0].true_pose->y_cm, 0.01);
+  EXPECT_NEAR(g.true_pose->angle_deg, plain.grasps[0].true_pose->angle_deg, 0.05);
+  // The jaws squeeze while closing: the first closing frame presses less than the rest frames.
+  const double first = g.frames.front().pressure.pressure_kpa.sum();
+  const double rest = io::grasp_image(g, io::FrameChoice::kMean).pressure_kpa.sum();
+  EXPECT_LT(first, 0.5 * rest);
+  // The file keeps the phases.
+  const auto back = io::parse_grasp_dataset(io::format_grasp_dataset(phased), "mem");
+  EXPECT_EQ(back.grasps[0].frames.back().phase, io::FramePhase::kLift);
 }
 
 }  // namespace

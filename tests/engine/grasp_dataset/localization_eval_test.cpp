@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "algorithms/common/error.hpp"
@@ -158,6 +160,111 @@ TEST(LocalizationEval, VotingSpreadCoversHeldOutErrorsAtAboutItsStatedRate) {
   EXPECT_GE(c.position_2sd, c.position_1sd);
   EXPECT_GT(c.mean_weight, 0.0);
   EXPECT_LE(c.mean_weight, 1.0);
+}
+
+}  // namespace
+}  // namespace tactus
+
+namespace tactus {
+namespace {
+
+// |z| at the Gaussian's quantiles (i + 0.5) / n of |z| (1-D) or of the 2-D Mahalanobis distance,
+// times `scale`: a spread `scale` times too narrow, without sampling noise.
+std::vector<double> scaled_quantiles(int n, int dimension, double scale) {
+  std::vector<double> v;
+  for (int i = 0; i < n; ++i) {
+    const double p = (i + 0.5) / n;
+    // 2-D: P(r <= x) = 1 - exp(-x^2 / 2); 1-D: P(|z| <= x) = erf(x / sqrt 2), inverted by bisection.
+    double x = 0.0;
+    if (dimension == 2) {
+      x = std::sqrt(-2.0 * std::log(1.0 - p));
+    } else {
+      double lo = 0.0, hi = 10.0;
+      for (int it = 0; it < 100; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (std::erf(mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+      }
+      x = 0.5 * (lo + hi);
+    }
+    v.push_back(scale * x);
+  }
+  return v;
+}
+
+TEST(SpreadCalibration, FitsTheFactorBetweenErrorsAndAGaussianSpread) {
+  for (int dim : {1, 2}) {
+    for (double scale : {0.4, 1.0, 2.5}) {
+      const double got = tasks::fit_spread_scale(scaled_quantiles(200, dim, scale), dim);
+      EXPECT_NEAR(got, scale, 0.03 * scale) << "dimension " << dim << ", scale " << scale;
+    }
+  }
+  // Nothing finite and positive to fit: no change. Infinite values (a singular spread with an
+  // error off it) count as outside every level and pull the scale up.
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(tasks::fit_spread_scale({}, 2), 1.0);
+  EXPECT_EQ(tasks::fit_spread_scale({0.0, inf}, 1), 1.0);
+  auto with_inf = scaled_quantiles(100, 1, 1.0);
+  for (int i = 0; i < 30; ++i) with_inf.push_back(inf);
+  EXPECT_GT(tasks::fit_spread_scale(with_inf, 1), 1.2);
+}
+
+// Errors that change in their last bit (another build's rounding, a faster but equal-in-value
+// inference) give the same factor: it is fitted between crossings, never on one.
+TEST(SpreadCalibration, LastBitChangesOfTheErrorsLeaveTheFactor) {
+  for (int dim : {1, 2}) {
+    const std::vector<double> v = scaled_quantiles(40, dim, 1.7);
+    std::vector<double> up = v, down = v;
+    for (double& x : up) x = std::nextafter(x, 1e9);
+    for (double& x : down) x = std::nextafter(x, 0.0);
+    const double s = tasks::fit_spread_scale(v, dim);
+    EXPECT_NEAR(tasks::fit_spread_scale(up, dim), s, 1e-12 * s) << "dimension " << dim;
+    EXPECT_NEAR(tasks::fit_spread_scale(down, dim), s, 1e-12 * s) << "dimension " << dim;
+  }
+}
+
+TEST(SpreadCalibration, ScalesPositionAndAngleBlocksOfEveryMode) {
+  loc::PoseEstimate e;
+  loc::PoseMode m;
+  m.covariance << 4, 1, 2, 1, 9, 3, 2, 3, 16;
+  e.modes = {m, m};
+  tasks::apply_spread_scale(e, {2.0, 0.5, 10});
+  for (const auto& mode : e.modes) {
+    EXPECT_DOUBLE_EQ(mode.covariance(0, 0), 16.0);
+    EXPECT_DOUBLE_EQ(mode.covariance(1, 0), 4.0);
+    EXPECT_DOUBLE_EQ(mode.covariance(0, 2), 2.0);   // 2 * 2 * 0.5
+    EXPECT_DOUBLE_EQ(mode.covariance(2, 2), 4.0);   // 16 * 0.25
+  }
+}
+
+TEST(SpreadCalibration, HeldOutCoverageOfTheCalibratedSpreadIsNearAGaussiansOnNewGrasps) {
+  // Leave-one-out on 40 noisy synthetic grasps of the tapered handle, each fold's scale fitted on
+  // its 39 training grasps only. Held-out coverage at 1, 2 and 3 sd within 15 points of a
+  // Gaussian's, pooled over x, y and angle, and for the 2-D position; the raw spread is reported
+  // beside it, unscaled.
+  const io::GraspDataset d = synthetic_dataset("tapered-handle", 40, 4, {0.5, 0.05});
+  tasks::LocalizationSetup setup;
+  const auto ev = tasks::evaluate_localization(d, setup, tasks::CrossValidation::kLeaveOneOut);
+  const auto& c = ev.calibration;
+  ASSERT_EQ(c.trials, 40);
+  ASSERT_EQ(ev.calibration_raw.trials, 40);
+  const double n = 3.0 * c.trials;
+  const double axis[3] = {(c.x_1sd + c.y_1sd + c.angle_1sd) / n, (c.x_2sd + c.y_2sd + c.angle_2sd) / n,
+                          (c.x_3sd + c.y_3sd + c.angle_3sd) / n};
+  const double pos[3] = {static_cast<double>(c.position_1sd) / c.trials, static_cast<double>(c.position_2sd) / c.trials,
+                         static_cast<double>(c.position_3sd) / c.trials};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(axis[k], tasks::kGaussianCoverage1d[k], 0.15) << (k + 1) << " sd per axis";
+    EXPECT_NEAR(pos[k], tasks::kGaussianCoverage2d[k], 0.15) << (k + 1) << " sd 2-D";
+  }
+  EXPECT_NE(c.mean_position_scale, 1.0);
+  // The scale is the only difference between the two: sd ratio = the mean scale.
+  EXPECT_GT(c.mean_sd_x_cm, 0.0);
+  tasks::LocalizationSetup raw = setup;
+  raw.calibration_folds = 0;
+  const auto ev_raw = tasks::evaluate_localization(d, raw, tasks::CrossValidation::kLeaveOneOut);
+  EXPECT_EQ(ev_raw.calibration.position_1sd, ev.calibration_raw.position_1sd);
+  EXPECT_EQ(ev_raw.calibration.mean_position_scale, 1.0);
+  EXPECT_EQ(ev_raw.mean_position_error_cm, ev.mean_position_error_cm);  // errors are untouched
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <variant>
+#include <vector>
 
 #include "algorithms/common/angles.hpp"
 #include "algorithms/common/error.hpp"
@@ -134,6 +136,60 @@ TEST(ModelFileErrors, NameTheField) {
   j = voting;
   j["version"] = 7;
   EXPECT_NE(load_error(j).find("version 7 is not supported"), std::string::npos) << load_error(j);
+}
+
+TEST(ModelFile, KeepsTheSpreadScaleAndFusePhasesAndReadsOlderFilesWithout) {
+  const io::GraspDataset d = synthetic_dataset("tape", 4, 2);
+  io::LocalizationModelFile f = fitted(loc::Method::kVoting, d);
+  f.spread_scale = io::SpreadScaleRecord{1.25, 0.75, 20, 5};
+  f.frames = io::FrameChoice::kFuse;
+  f.fuse_phases = {io::FramePhase::kRest, io::FramePhase::kLift};
+  const auto j = io::localization_model_to_json(f);
+  EXPECT_EQ(j["spread_scale"]["position"], 1.25);
+  EXPECT_EQ(j["features"]["fuse_phases"], nlohmann::ordered_json::array({"rest", "lift"}));
+  const io::LocalizationModelFile r = io::localization_model_from_json(j, "m.json");
+  ASSERT_TRUE(r.spread_scale.has_value());
+  EXPECT_EQ(r.spread_scale->position, 1.25);
+  EXPECT_EQ(r.spread_scale->angle, 0.75);
+  EXPECT_EQ(r.spread_scale->trials, 20);
+  EXPECT_EQ(r.spread_scale->folds, 5);
+  EXPECT_EQ(r.fuse_phases, f.fuse_phases);
+  EXPECT_EQ(io::localization_model_to_json(r).dump(), j.dump());
+  // Older files: no scale (factor 1 at inference), fused frames of the rest phase only.
+  auto old = j;
+  old.erase("spread_scale");
+  old["features"].erase("fuse_phases");
+  const io::LocalizationModelFile o = io::localization_model_from_json(old, "m.json");
+  EXPECT_FALSE(o.spread_scale.has_value());
+  EXPECT_EQ(o.fuse_phases, std::vector<io::FramePhase>{io::FramePhase::kRest});
+  // Frames last: no fuse_phases written.
+  f.frames = io::FrameChoice::kLast;
+  EXPECT_FALSE(io::localization_model_to_json(f)["features"].contains("fuse_phases"));
+}
+
+TEST(ModelFileErrors, NameTheSpreadScaleAndFusePhaseFields) {
+  const io::GraspDataset d = synthetic_dataset("tape", 4, 2);
+  io::LocalizationModelFile f = fitted(loc::Method::kVoting, d);
+  f.spread_scale = io::SpreadScaleRecord{1.5, 1.2, 20, 5};
+  f.frames = io::FrameChoice::kFuse;
+  const auto good = io::localization_model_to_json(f);
+  const auto expect = [&](const std::function<void(nlohmann::ordered_json&)>& edit, const std::string& message) {
+    auto j = good;
+    edit(j);
+    EXPECT_NE(load_error(j).find(message), std::string::npos) << load_error(j);
+  };
+  expect([](auto& j) { j["spread_scale"]["position"] = -1.0; }, "m.json: spread_scale.position: must be > 0");
+  expect([](auto& j) { j["spread_scale"]["angle"] = 0.0; }, "m.json: spread_scale.angle: must be > 0");
+  expect([](auto& j) { j["spread_scale"]["position"] = "wide"; }, "m.json: spread_scale.position: expected a number, got string");
+  expect([](auto& j) { j["spread_scale"].erase("angle"); }, "m.json: spread_scale: missing field 'angle'");
+  expect([](auto& j) { j["spread_scale"]["trials"] = 2.5; }, "m.json: spread_scale.trials: expected an integer");
+  expect([](auto& j) { j["spread_scale"]["folds"] = 101; }, "m.json: spread_scale.folds: 101 is out of range; allowed: 0 .. 100");
+  expect([](auto& j) { j["spread_scale"] = 2.0; }, "m.json: spread_scale: expected an object");
+  expect([](auto& j) { j["features"]["fuse_phases"] = {"rest", "squeeze"}; },
+         "m.json: features.fuse_phases[1]: unknown frame phase 'squeeze'; choose closing|settling|rest|lift");
+  expect([](auto& j) { j["features"]["fuse_phases"] = nlohmann::ordered_json::array(); },
+         "m.json: features.fuse_phases: expected a non-empty list of phase names");
+  expect([](auto& j) { j["features"]["fuse_phases"] = {3}; }, "m.json: features.fuse_phases[0]: expected a string");
 }
 
 TEST(ModelFileErrors, UnreadableFiles) {

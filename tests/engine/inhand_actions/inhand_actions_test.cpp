@@ -1,7 +1,7 @@
 // In-hand push / pull actions in the simulator and the time-series experiment on them (thesis 4.3):
 // the handle really moves through the grip, the images change, same seed gives the same bytes
 // on any number of threads, and the DTW similarity separates pushes from pulls.
-// tactus-test-labels: threaded
+// tactus-test-labels: threaded one-process
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -1,5 +1,6 @@
 // The scraping loop one tactile frame at a time (tasks::ScrapeControl): frames per step, rewards
 // that add up to the episode runner's, and target corrections that act on the physical world.
+// tactus-test-labels: one-process
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,5 @@
 // The scraping task end to end: demonstrations -> skill -> closed-loop episodes -> learning.
+// tactus-test-labels: one-process
 #include <gtest/gtest.h>
 
 #include <cmath>

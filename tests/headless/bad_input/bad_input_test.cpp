@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <sstream>
@@ -64,6 +65,16 @@ fs::path fixture_dir() {
       put("frames_one.csv", "t,p0_r0_c0,p0_r0_c1\n0,1,2\n");
       put("frames_bad.csv", "t,p0_r0_c0,p0_r0_c1\n0,1,2\n0.02,abc,2\n");
       put("frames_gap.csv", "t,p0_r0_c0,p0_r1_c1\n0,1,2\n0.02,1,2\n");
+      // URDF robots (robot info / robot fk rows): one good, one per kind of malformed file.
+      const std::string two_links = "<robot name=\"r\"><link name=\"base\"/><link name=\"arm\"/>";
+      put("robot_ok.urdf", two_links + "<joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/>"
+                           "<limit lower=\"-0.5\" upper=\"0.5\" effort=\"1\" velocity=\"1\"/></joint></robot>\n");
+      put("robot_ball_joint.urdf", two_links + "<joint name=\"j\" type=\"ball\"><parent link=\"base\"/><child link=\"arm\"/></joint></robot>\n");
+      put("robot_no_parent.urdf", two_links + "<joint name=\"j\" type=\"fixed\"><parent link=\"nowhere\"/><child link=\"arm\"/></joint></robot>\n");
+      put("robot_negative_mass.urdf", "<robot name=\"r\"><link name=\"base\"><inertial><mass value=\"-1\"/>"
+                                      "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link></robot>\n");
+      put("robot_mesh_absent.urdf", "<robot name=\"r\"><link name=\"base\"><visual><geometry><mesh filename=\"gone.stl\"/>"
+                                    "</geometry></visual></link></robot>\n");
       put("frames_latin1.csv", "t,p0_r0_c0,temp\xe9rature\n0,1,20\n0.02,2,21\n");
       put("demo.csv", "t,x,y,z\n0,0,0,0.5\n0.1,0.1,0.01,0.4\n0.2,0.2,0.04,0.3\n0.3,0.3,0.09,0.2\n0.4,0.35,0.16,0.1\n0.5,0.4,0.25,0\n");
       put("demo_xy.csv", "t,x,y\n0,0,0\n0.1,0.1,0.01\n0.2,0.2,0.04\n");
@@ -125,10 +136,20 @@ struct Case {
   std::string open;                 // known gap: why the row does not pass yet
 };
 
+// The rows as plain static data, made into Cases at run time: as one braced list of Cases (strings
+// and vectors) GCC 12 took 27 to 38 s of CPU at -O3 on this file; as static text, a few seconds.
 // Rows leave out the trailing members they do not need.
+struct CaseText {
+  const char* id;
+  const char* command;
+  const char* kind;
+  std::initializer_list<const char*> args;
+  std::initializer_list<const char*> expect;
+  const char* keep = "";
+  const char* open = "";
+};
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-const std::vector<Case>& rows() {
-  static const std::vector<Case> table = {
+const CaseText kCaseTexts[] = {
       // the command line itself
       {"no_command", "", "missing", {}, {"usage: tactus-headless COMMAND", "simulate"}},
       {"unknown_command", "", "unknown", {"simulat"}, {"unknown command 'simulat'", "simulate"}},
@@ -409,7 +430,45 @@ const std::vector<Case>& rows() {
       {"render_yaw_not_a_number", "render", "malformed", {"render", "--scene", "scrape", "--yaw", "left", "--out", "{K}"}, {"--yaw", "'left' is not a number", "-360 .. 360"}, ".png"},
       {"render_too_narrow", "render", "out-of-range", {"render", "--scene", "scrape", "--width", "8", "--out", "{K}"}, {"--width", "'8' is out of range", "16 .. 8192"}, ".png"},
       {"render_out_not_png", "render", "contradictory", {"render", "--scene", "scrape", "--out", "{D}/adir/x.jpg"}, {"--out", "must end in .png"}},
-  };
+      // robot info
+      {"robot_info_missing_urdf", "robot info", "missing", {"robot", "info"}, {"missing required option --urdf"}},
+      {"robot_info_mesh_absent", "robot info", "missing", {"robot", "info", "--urdf", "{D}/robot_mesh_absent.urdf"},
+       {"<mesh filename>: mesh file 'gone.stl' not found"}},
+      {"robot_info_unknown_joint_type", "robot info", "malformed", {"robot", "info", "--urdf", "{D}/robot_ball_joint.urdf"},
+       {"not a valid URDF", "[ball]", "fixed, revolute, continuous or prismatic"}},
+      {"robot_info_negative_mass", "robot info", "out-of-range", {"robot", "info", "--urdf", "{D}/robot_negative_mass.urdf"},
+       {"<link name=\"base\"> <inertial><mass value>: -1", "allowed: a finite mass >= 0"}},
+      {"robot_info_missing_parent_link", "robot info", "contradictory", {"robot", "info", "--urdf", "{D}/robot_no_parent.urdf"},
+       {"not a valid URDF", "nowhere"}},
+      // robot fk
+      {"robot_fk_missing_q", "robot fk", "missing", {"robot", "fk", "--urdf", "{D}/robot_ok.urdf"}, {"missing required option --q"}},
+      {"robot_fk_q_not_a_number", "robot fk", "malformed", {"robot", "fk", "--urdf", "{D}/robot_ok.urdf", "--q", "x"},
+       {"--q", "'x' in 'x' is not a number"}},
+      {"robot_fk_q_outside_limit", "robot fk", "out-of-range", {"robot", "fk", "--urdf", "{D}/robot_ok.urdf", "--q", "0.7"},
+       {"--q: value 1 (j) is 0.700000", "allowed: -0.500000 .. 0.500000"}},
+      {"robot_fk_wrong_q_count", "robot fk", "contradictory", {"robot", "fk", "--urdf", "{D}/robot_ok.urdf", "--q", "0,0"},
+       {"--q: 2 values given", "has 1 movable joints"}},
+      {"robot_fk_unknown_link", "robot fk", "unknown", {"robot", "fk", "--urdf", "{D}/robot_ok.urdf", "--q", "0", "--link", "hand"},
+       {"--link: 'hand' is not a link", "allowed: base, arm"}},
+      {"sensor_synth_missing_sensor", "sensor synth-log", "missing", {"sensor", "synth-log", "--out", "{K}"}, {"missing required option --sensor"}},
+      {"sensor_synth_presses_not_a_number", "sensor synth-log", "malformed", {"sensor", "synth-log", "--sensor", "thesis-8x8", "--presses", "abc", "--out", "{K}"}, {"--presses", "abc"}, ".csv"},
+      {"sensor_synth_no_presses", "sensor synth-log", "out-of-range", {"sensor", "synth-log", "--sensor", "thesis-8x8", "--presses", "0", "--out", "{K}"}, {"--presses", "1 .. 100000"}, ".csv"},
+      {"sensor_synth_force_range_reversed", "sensor synth-log", "contradictory", {"sensor", "synth-log", "--sensor", "thesis-8x8", "--force-range", "5,1", "--out", "{K}"}, {"--force-range", "LO <= HI"}, ".csv"},
+      {"sensor_fit_missing_log", "sensor fit", "missing", {"sensor", "fit", "--sensor", "thesis-8x8", "--out", "{K}"}, {"missing required option --log"}, ".toml"},
+      {"sensor_fit_iterations_not_a_number", "sensor fit", "malformed", {"sensor", "fit", "--log", "{D}/frames.csv", "--sensor", "thesis-8x8", "--iterations", "abc", "--out", "{K}"}, {"--iterations", "abc"}, ".toml"},
+      {"sensor_fit_no_iterations", "sensor fit", "out-of-range", {"sensor", "fit", "--log", "{D}/frames.csv", "--sensor", "thesis-8x8", "--iterations", "0", "--out", "{K}"}, {"--iterations", "1 .. 1000"}, ".toml"},
+      {"sensor_fit_frames_not_presses", "sensor fit", "contradictory", {"sensor", "fit", "--log", "{D}/frames.csv", "--sensor", "thesis-8x8", "--out", "{K}"}, {"frames.csv", "expected 'press'"}, ".toml"},
+};
+
+const std::vector<Case>& rows() {
+  static const std::vector<Case> table = [] {
+    std::vector<Case> out;
+    for (const CaseText& t : kCaseTexts) {
+      out.push_back(Case{t.id, t.command, t.kind, {t.args.begin(), t.args.end()}, {t.expect.begin(), t.expect.end()},
+                         t.keep, t.open});
+    }
+    return out;
+  }();
   return table;
 }
 

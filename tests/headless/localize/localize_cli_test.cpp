@@ -221,6 +221,9 @@ TEST(LocalizeCli, BadArgumentsExitWith2AndSayWhatIsAllowed) {
       {"localize infer --model none.json --data data.jsonl", "cannot read 'none.json'"},
       {"localize synth --tool teapot --count 3 --out x.jsonl", "--tool: 'teapot' is not allowed"},
       {"localize synth --tool tape --count 0 --out x.jsonl", "--count: '0' is out of range"},
+      {"localize --data data.jsonl --method voting --cv loo --frames fuse --fuse-phases rest,squeeze", "--fuse-phases: unknown frame phase 'squeeze'; choose closing|settling|rest|lift"},
+      {"localize --data data.jsonl --method voting --cv loo --fuse-phases rest", "--fuse-phases needs --frames fuse"},
+      {"localize --data data.jsonl --method voting --cv loo --calibration-folds 101", "--calibration-folds: '101' is out of range; allowed: 0 .. 100"},
   };
   for (const auto& c : cases) {
     const CliRun r = s.run(c.args);
@@ -397,6 +400,55 @@ TEST(LocalizeCli, EveryModeCarriesItsWeightAndCovarianceInCentimetresAndDegrees)
   const CliRun bad = s.run("localize --data data.jsonl --method voting --cv loo --frames first");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("last|mean|fuse"), std::string::npos) << bad.err;
+}
+
+TEST(LocalizeCli, FitStoresTheSpreadScaleInferAppliesItAndAMalformedOneExitsWith2) {
+  Scratch s;
+  make_data(s);
+  const CliRun fit = s.run("localize fit --data data.jsonl --method voting --out model.json --json");
+  ASSERT_EQ(fit.status, 0) << fit.err;
+  const Json printed = Json::parse(fit.out)["spread_scale"];
+  EXPECT_EQ(printed["folds"], 5);
+  EXPECT_EQ(printed["trials"], 15);  // 16 grasps: up to 20 held out, one always trains
+  const Json model = Json::parse(s.read("model.json"));
+  EXPECT_EQ(model["spread_scale"], printed);
+  const CliRun inf = s.run("localize infer --model model.json --data data.jsonl --json");
+  ASSERT_EQ(inf.status, 0) << inf.err;
+  const Json applied = Json::parse(inf.out)["spread_scale"];
+  EXPECT_EQ(applied["source"], "model file");
+  EXPECT_EQ(applied["position"], printed["position"]);
+  EXPECT_EQ(applied["angle"], printed["angle"]);
+  // A model file without the scale (written before it was stored): factor 1, and it says so.
+  Json old = model;
+  old.erase("spread_scale");
+  s.write("old.json", old.dump());
+  const CliRun raw = s.run("localize infer --model old.json --data data.jsonl --json");
+  ASSERT_EQ(raw.status, 0) << raw.err;
+  const Json r = Json::parse(raw.out);
+  EXPECT_EQ(r["spread_scale"]["source"], "none");
+  EXPECT_EQ(r["spread_scale"]["position"], 1.0);
+  const double p = printed["position"].get<double>();
+  const Json scaled = Json::parse(inf.out);
+  EXPECT_NEAR(scaled["estimates"][0]["modes"][0]["cov"][1][1].get<double>(),
+              r["estimates"][0]["modes"][0]["cov"][1][1].get<double>() * p * p, 1e-9);
+  // Malformed scales: exit 2 naming the field and what is allowed.
+  const struct {
+    const char* value;
+    const char* expected;
+  } bad[] = {{"\"wide\"", "model.json: spread_scale.position: expected a number, got string"},
+             {"-2", "model.json: spread_scale.position: must be > 0"}};
+  for (const auto& b : bad) {
+    Json m = model;
+    m["spread_scale"]["position"] = Json::parse(b.value);
+    s.write("model.json", m.dump());
+    const CliRun e = s.run("localize infer --model model.json --data data.jsonl");
+    EXPECT_EQ(e.status, 2) << b.value;
+    EXPECT_NE(e.err.find(b.expected), std::string::npos) << e.err;
+  }
+  // --calibration-folds 0: factor 1 stored, not fitted.
+  ASSERT_EQ(s.run("localize fit --data data.jsonl --method voting --calibration-folds 0 --out plain.json").status, 0);
+  EXPECT_EQ(Json::parse(s.read("plain.json"))["spread_scale"]["folds"], 0);
+  EXPECT_EQ(Json::parse(s.read("plain.json"))["spread_scale"]["position"], 1.0);
 }
 
 }  // namespace

@@ -145,6 +145,7 @@ void check_localization_is_reproduce_localization() {
   const std::string prefix = "tactus-headless ";
   ASSERT_EQ(same_as.rfind(prefix, 0), 0u) << same_as;
   EXPECT_NE(same_as.find("--objects screwdriver,tape --grasps 8 --group-size 4"), std::string::npos) << same_as;
+  EXPECT_NE(same_as.find("--calibration-folds 2"), std::string::npos) << same_as;
   const CliRun r = run(same_as.substr(prefix.size()) + " --out loc_alone");
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* f : {"table_4_1.csv", "table_4_2.csv", "table_4_1.md", "grasps_screwdriver.jsonl"}) {

@@ -1,0 +1,1 @@
+<robot name="r"><link name="r"/><link name="a"/><link name="b"/><joint name="i" type="fixed"><parent link="r"/><child link="a"/></joint><joint name="j" type="fixed"><parent link="b"/><child link="a"/></joint><joint name="k" type="fixed"><parent link="a"/><child link="b"/></joint></robot>
