@@ -81,6 +81,8 @@ common=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_COMPILER=$SAN_CC" "-DCMAKE_CXX_COMPI
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
+# Reports inside uninstrumented Debian libraries that are not ours (each entry says why).
+TSAN_OPTIONS="$TSAN_OPTIONS:suppressions=$PWD/scripts/tsan-suppressions.txt"
 # llvm-14 (scripts/setup.sh) has the symbolizer outside PATH unless Debian's `llvm` is installed.
 if ! command -v llvm-symbolizer >/dev/null 2>&1 && [ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]; then
   export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
