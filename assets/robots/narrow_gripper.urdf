@@ -2,7 +2,9 @@
 <!-- A second parallel gripper of another shape, to show nothing is tied to the thesis's geometry:
      narrow 3.6 cm fingers with 3 x 5 cm pads on 3 mm of foam, a 0.08 x 0.03 x 0.06 m palm of 0.4 kg,
      0.08 kg jaws coupled by a mimic joint (q = each pad surface's distance from the grasp centre,
-     -3 mm .. 40 mm), fingers 6 cm long past the pads. Frames as in thesis_gripper.urdf (palm, hand,
+     -3 mm .. 40 mm; jaw damping 2 N s/m: the drive's damping acts step by step, and light jaws squeezing a light
+     tool between their foams oscillate at 1 kHz with more), fingers 6 cm
+     long past the pads. Frames as in thesis_gripper.urdf (palm, hand,
      pad_0, pad_1); the pads face each other without offset. -->
 <robot name="narrow_gripper">
   <material name="palm_grey"><color rgba="0.25 0.30 0.38 1"/></material>
@@ -36,7 +38,7 @@
     <origin xyz="0 -0 0.115" rpy="1.5707963267948966 0 1.5707963267948966"/>
     <axis xyz="0 0 -1"/>
     <limit lower="-0.003" upper="0.04" effort="200" velocity="0.5"/>
-    <dynamics damping="25" friction="0"/>
+    <dynamics damping="2" friction="0"/>
   </joint>
   <link name="jaw_0">
     <inertial>
@@ -75,7 +77,7 @@
     <origin xyz="0 0 0.115" rpy="1.5707963267948966 0 1.5707963267948966"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.003" upper="0.04" effort="200" velocity="0.5"/>
-    <dynamics damping="25" friction="0"/>
+    <dynamics damping="2" friction="0"/>
     <mimic joint="jaw_0_joint" multiplier="1" offset="0"/>
   </joint>
   <link name="jaw_1">

@@ -54,6 +54,27 @@ Eigen::Vector3d clamp_norm(const Eigen::Vector3d& v, double max_norm) {
 
 }  // namespace
 
+void apply_geometry(GripperParams& params, const scene::GripperGeometry& g) {
+  // The jaws' drive acts step by step (explicitly): its gains follow the jaw mass, so that a light
+  // jaw does not oscillate where the thesis's 0.25 kg one is well damped (the ratio is exactly 1
+  // for the thesis's gripper file, which keeps its numbers).
+  const double mass_ratio = g.jaw_mass_kg / params.jaw_mass_kg;
+  params.sync_stiffness_n_per_m *= mass_ratio;
+  params.sync_damping_ns_per_m *= mass_ratio;
+  params.open_gain_n_per_m *= mass_ratio;
+  params.pad_size_x_m = g.pad_size_x_m;
+  params.pad_size_y_m = g.pad_size_y_m;
+  params.foam_thickness_m = g.foam_thickness_m;
+  params.backing_thickness_m = g.backing_thickness_m;
+  params.pad_shift_m = g.pad_shift_m;
+  params.jaw_mass_kg = g.jaw_mass_kg;
+  params.palm_mass_kg = g.palm_mass_kg;
+  params.palm_size_m = g.palm_size_m;
+  params.palm_gap_m = g.palm_gap_m;
+  params.max_opening_m = g.max_opening_m;
+  params.jaw_damping_ns_per_m = g.jaw_damping_ns_per_m;
+}
+
 Gripper::Gripper(btDiscreteDynamicsWorld& dynamics, std::vector<std::unique_ptr<SimBody>>& bodies,
                  const GripperParams& params, const scene::GripperSpec& spec)
     : params_(params),

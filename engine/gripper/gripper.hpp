@@ -41,6 +41,9 @@ struct GripperParams {
   double max_torque_nm = 10.0;
 };
 
+// The gripper of a scene: the built-in parameters, with the shape a [gripper] urdf gives.
+void apply_geometry(GripperParams& params, const scene::GripperGeometry& geometry);
+
 class Gripper {
  public:
   // Creates the palm and jaws (bodies appended to `bodies`) with the hand at `hand_pose`.

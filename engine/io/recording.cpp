@@ -56,6 +56,7 @@ Json header_json(const RecordingHeader& h) {
   Json info = Json::object();
   for (const auto& [k, v] : h.info) info[k] = v;
   j["info"] = info;
+  if (!h.joint_names.empty()) j["robot"] = {{"urdf", h.robot_urdf}, {"joints", h.joint_names}};
   return j;
 }
 
@@ -71,6 +72,7 @@ std::string format_recording_frame(const SensorLayout& layout, const RecordedFra
                             ? Json{{"x_cm", f.object_in_hand->x_cm}, {"y_cm", f.object_in_hand->y_cm},
                                    {"angle_deg", f.object_in_hand->angle_deg}}
                             : Json(nullptr);
+  if (f.joint_q_rad.size() > 0) j["joint_q_rad"] = std::vector<double>(f.joint_q_rad.begin(), f.joint_q_rad.end());
   j["opening_m"] = s.opening_m;
   j["accel_g"] = {{s.accel_g[0].x(), s.accel_g[0].y(), s.accel_g[0].z()}, {s.accel_g[1].x(), s.accel_g[1].y(), s.accel_g[1].z()}};
   j["normal_force_n"] = {s.normal_force_n[0], s.normal_force_n[1]};
@@ -255,6 +257,17 @@ Recording parse_recording(const std::string& text, const std::string& source) {
         jf::require_object(j["info"], where + ": field 'info'");
         for (const auto& [k, v] : j["info"].items()) h.info[k] = jf::finite_number(v, where + ": field 'info." + k + "'");
       }
+      if (j.contains("robot")) {
+        const std::string at = where + ": field 'robot'";
+        const Json& r = j["robot"];
+        jf::require_object(r, at);
+        h.robot_urdf = jf::text(jf::member(r, "urdf", at), at + ".urdf");
+        const Json& names = jf::member(r, "joints", at);
+        if (!names.is_array() || names.empty()) throw InputError(at + ".joints: expected a non-empty array of joint names");
+        for (std::size_t i = 0; i < names.size(); ++i) {
+          h.joint_names.push_back(jf::text(names[i], at + ".joints[" + std::to_string(i) + "]"));
+        }
+      }
       have_header = true;
       continue;
     }
@@ -289,6 +302,12 @@ Recording parse_recording(const std::string& text, const std::string& source) {
       f.object_in_hand = scene::InHandPose{jf::finite_number(jf::member(oih, "x_cm", at), at + ".x_cm"),
                                            jf::finite_number(jf::member(oih, "y_cm", at), at + ".y_cm"),
                                            jf::finite_number(jf::member(oih, "angle_deg", at), at + ".angle_deg")};
+    }
+    if (j.contains("joint_q_rad")) {
+      const std::string at = where + ": field 'joint_q_rad'";
+      const auto& names = rec.header.joint_names;
+      if (names.empty()) throw InputError(at + ": joint angles, but the header names no robot joints (field 'robot')");
+      f.joint_q_rad = jf::vector(j["joint_q_rad"], at, static_cast<int>(names.size()));
     }
     f.sensors.opening_m = jf::finite_number(jf::member(j, "opening_m", where), where + ": field 'opening_m'");
     const Eigen::MatrixXd acc = jf::matrix(jf::member(j, "accel_g", where), where + ": field 'accel_g'", 2, 3);

@@ -14,7 +14,9 @@
 //            "accel_g": [[x,y,z], [x,y,z]], "normal_force_n": [f0, f1],
 //            "pressure_kpa": [pad 0 rows x cols, pad 1 ...], "adc": [...],
 //            only for sensors with shear channels (docs/sensors.md):
-//            "shear_x_n": [...], "shear_y_n": [...] (same shape), "friction_force_n": [[x, y], [x, y]]}
+//            "shear_x_n": [...], "shear_y_n": [...] (same shape), "friction_force_n": [[x, y], [x, y]],
+//            only in scenes with a robot arm: "joint_q_rad": [q1, ...] (the header's joints' order)}
+//   the header of a scene with a robot arm also has "robot": {"urdf": NAME, "joints": [NAME, ...]}
 //   last line (version 2 on): {"end": {"frames": N, "duration_s": S, "reason": "finished" | "stopped" | "error: ..."}}
 // A last line cut short by a kill is ignored by the reader (and reported as `truncated`). Without
 // the closing line a version 2 recording was killed (or lost its end); version 1 files never had one.
@@ -46,6 +48,9 @@ struct RecordingHeader {
   double sensor_rate_hz = 50.0;
   std::shared_ptr<const SensorLayout> layout;
   std::map<std::string, double> info;
+  // The arm carrying the gripper (scenes with [robot]); empty for the floating gripper.
+  std::string robot_urdf;
+  std::vector<std::string> joint_names;  // the arm's movable joints, in the order of joint_q_rad
 };
 
 struct RecordedFrame {
@@ -53,6 +58,7 @@ struct RecordedFrame {
   Eigen::Isometry3d hand = Eigen::Isometry3d::Identity();    // measured end-effector pose
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();  // commanded impedance target
   std::optional<scene::InHandPose> object_in_hand;            // simulator's ground truth
+  Eigen::VectorXd joint_q_rad;  // the arm's joint angles (header's joint_names); empty without an arm
 };
 
 // Why a recording ended, as its closing line says. `reason` is "finished" (the script or action

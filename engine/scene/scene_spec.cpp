@@ -1,10 +1,13 @@
 #include "engine/scene/scene_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "algorithms/common/angles.hpp"
 #include "algorithms/common/error.hpp"
 #include "engine/io/atomic_file.hpp"
+#include "engine/robot/parallel_gripper.hpp"
 #include "engine/robot/urdf_loader.hpp"
 #include "engine/scene/assets.hpp"
 #include "engine/scene/toml_reader.hpp"
@@ -69,9 +72,39 @@ RampSpec read_ramp(const TomlTable& t) {
   return r;
 }
 
+// `urdf = "NAME"` (assets/robots/NAME.urdf) or a path relative to the scene file, loaded here so
+// that its errors are the scene's.
+robot::RobotModel read_urdf_key(const TomlTable& t, std::filesystem::path& path) {
+  const std::string name = t.string("urdf");
+  path = name;
+  if (name.find('/') == std::string::npos) {
+    path = assets_dir() / "robots" / (name.ends_with(".urdf") ? name : name + ".urdf");
+  } else if (path.is_relative()) {
+    path = std::filesystem::path(t.file()).parent_path() / path;
+  }
+  try {
+    return robot::load_urdf(path);
+  } catch (const InputError& e) {
+    t.fail("urdf", std::string(e.what()) + " (a name in assets/robots or a path relative to the scene file)");
+  }
+}
+
 void read_gripper(const TomlTable& t, GripperSpec& g) {
-  t.allow_only({"position_m", "rpy_deg", "grip_force_n", "opening_m", "closed", "impedance", "pad_shift_mm"});
-  g.pad_shift_m = 0.001 * t.vec2_or("pad_shift_mm", 1000.0 * g.pad_shift_m, -50.0, 50.0);
+  t.allow_only({"urdf", "position_m", "rpy_deg", "grip_force_n", "opening_m", "closed", "impedance", "pad_shift_mm"});
+  if (t.has("urdf")) {
+    if (t.has("pad_shift_mm")) t.fail("pad_shift_mm", "the gripper's URDF places the pads; give urdf or pad_shift_mm, not both");
+    std::filesystem::path path;
+    const robot::RobotModel model = read_urdf_key(t, path);
+    try {
+      g.geometry = robot::parallel_gripper_geometry(model);
+    } catch (const InputError& e) {
+      t.fail("urdf", e.what());
+    }
+    g.urdf = path.string();
+    g.pad_shift_m = g.geometry->pad_shift_m;
+  } else {
+    g.pad_shift_m = 0.001 * t.vec2_or("pad_shift_mm", 1000.0 * g.pad_shift_m, -50.0, 50.0);
+  }
   g.position_m = t.vec3_or("position_m", g.position_m, -kWorld, kWorld);
   g.rpy_deg = t.vec3_or("rpy_deg", g.rpy_deg, -360.0, 360.0);
   g.grip_force_n = t.number_or("grip_force_n", g.grip_force_n, 0.5, 200.0);
@@ -183,23 +216,40 @@ ObjectPlacement read_object(const TomlTable& t) {
   return o;
 }
 
+// A gripper from a URDF may have pads of any size: the sensor's cell centres must lie on them (cells
+// may overhang the edge, as the thesis's first sensor with its measured 21.2 mm pitch did).
+void check_grids_fit_pads(const TomlTable& root, const sensors::TactileSensorParams& p, const GripperGeometry& g) {
+  for (std::size_t pad = 0; pad < p.pads.size(); ++pad) {
+    const sensors::PadGrid& grid = p.pads[pad];
+    double half_x = 0, half_y = 0;  // the outermost cell centres from the pad centre
+    if (grid.explicit_centers()) {
+      for (const Eigen::Vector2d& c : grid.centers_m) {
+        half_x = std::max(half_x, std::abs(grid.offset_m.x() + c.x()));
+        half_y = std::max(half_y, std::abs(grid.offset_m.y() + c.y()));
+      }
+    } else {
+      half_x = std::abs(grid.offset_m.x()) + 0.5 * (grid.cols - 1) * grid.pitch_x_m;
+      half_y = std::abs(grid.offset_m.y()) + 0.5 * (grid.rows - 1) * grid.pitch_y_m;
+    }
+    constexpr double kSlackM = 1e-9;
+    if (half_x > 0.5 * g.pad_size_x_m + kSlackM || half_y > 0.5 * g.pad_size_y_m + kSlackM) {
+      char what[256];
+      std::snprintf(what, sizeof what,
+                    "pad %zu's cell centres span %.1f x %.1f mm, but the pads of gripper '%s' are %.1f x %.1f mm; "
+                    "set [tactile] rows, cols, pitch_mm (or [tactile.pad%zu]) to fit",
+                    pad, 2000.0 * half_x, 2000.0 * half_y, g.name.c_str(), 1000.0 * g.pad_size_x_m,
+                    1000.0 * g.pad_size_y_m, pad);
+      root.fail_here(what);
+    }
+  }
+}
+
 // [robot]: the URDF is loaded here once, so a wrong link name or posture is the scene's error.
 RobotSpec read_robot(const TomlTable& t) {
   t.allow_only({"urdf", "base_position_m", "base_rpy_deg", "flange", "rest_deg"});
   RobotSpec r;
-  const std::string name = t.string("urdf");
-  std::filesystem::path p(name);
-  if (name.find('/') == std::string::npos) {
-    p = assets_dir() / "robots" / (name.ends_with(".urdf") ? name : name + ".urdf");
-  } else if (p.is_relative()) {
-    p = std::filesystem::path(t.file()).parent_path() / p;
-  }
-  robot::RobotModel model;
-  try {
-    model = robot::load_urdf(p);
-  } catch (const InputError& e) {
-    t.fail("urdf", std::string(e.what()) + " (a name in assets/robots or a path relative to the scene file)");
-  }
+  std::filesystem::path p;
+  const robot::RobotModel model = read_urdf_key(t, p);
   r.urdf = p.string();
   r.base_position_m = t.vec3_or("base_position_m", r.base_position_m, -kWorld, kWorld);
   r.base_rpy_deg = t.vec3_or("base_rpy_deg", r.base_rpy_deg, -360.0, 360.0);
@@ -276,6 +326,17 @@ SceneSpec parse_scene(const std::string& text, const std::string& file) {
   if (auto t = root.table("gripper")) read_gripper(*t, s.gripper);
   for (const auto& t : root.tables("object")) s.objects.push_back(read_object(t));
   if (auto t = root.table("robot")) s.robot = read_robot(*t);
+  if (s.gripper.geometry) {
+    check_grids_fit_pads(root, s.tactile, *s.gripper.geometry);
+    // The cells read the gripper's own foam: the default sensor takes a URDF gripper's foam
+    // thickness, and its lateral spread with it (the default spread equals the thickness). A sensor
+    // file names its own foam, and the sensor refuses one that differs from the gripper's.
+    if (s.tactile.sensor_name == kDefaultSensor) {
+      const auto tactile = root.table("tactile");
+      if (!(tactile && tactile->has("spread_mm"))) s.tactile.spread_m = s.gripper.geometry->foam_thickness_m;
+      s.tactile.foam_thickness_m = s.gripper.geometry->foam_thickness_m;
+    }
+  }
   int held = 0;
   for (const auto& o : s.objects) held += o.in_hand ? 1 : 0;
   if (held > 1) root.fail_here("at most one [[object]] may be in_hand, found " + std::to_string(held));

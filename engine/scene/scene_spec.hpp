@@ -48,7 +48,26 @@ struct ImpedanceSpec {
   double rot_damping_nms_per_rad = 2.0;
 };
 
+// What a parallel-gripper URDF ([gripper] urdf, docs/robots.md) sets of the simulated gripper:
+// the geometry, masses, travel and jaw damping. Everything else (foam contact stiffness, grip force
+// control, the jaws' coupling) is the built-in gripper's.
+struct GripperGeometry {
+  std::string name;                      // the URDF's robot name
+  double pad_size_x_m = 0.0, pad_size_y_m = 0.0;  // each pad's foam, along hand x and y
+  double foam_thickness_m = 0.0;
+  double backing_thickness_m = 0.0;
+  Eigen::Vector2d pad_shift_m{0.0, 0.0};  // pad 1 centre minus pad 0 centre in the hand plane
+  double jaw_mass_kg = 0.0, palm_mass_kg = 0.0;
+  Eigen::Vector3d palm_size_m{0.0, 0.0, 0.0};  // along hand x, y, z
+  double palm_gap_m = 0.0;                      // pads' upper edge to the palm, along hand y
+  double max_opening_m = 0.0;                   // twice the jaws' upper limit
+  double jaw_damping_ns_per_m = 0.0;
+};
+
 struct GripperSpec {
+  // [gripper] urdf: the file (resolved path) and what it sets; without it the built-in geometry.
+  std::string urdf;
+  std::optional<GripperGeometry> geometry;
   Eigen::Vector3d position_m{0.0, 0.0, 1.0};  // hand frame origin (grasp centre) in the world
   Eigen::Vector3d rpy_deg{0.0, 0.0, 0.0};     // rotation applied to the downward-pointing hand
   double grip_force_n = 15.0;

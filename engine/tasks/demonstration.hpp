@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "engine/io/recording.hpp"
+#include "engine/robot/arm_sim.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/tasks/scrape_demo.hpp"
 
@@ -19,13 +20,19 @@ struct DemonstrationSummary {
 };
 
 // Performs one scripted scraping demonstration in `scene` (seed fixes its variations and the
-// sensor noise) and streams it to `path`.
+// sensor noise) and streams it to `path`. A scene with [robot] has its arm carry the gripper
+// (the script moves the arm's Cartesian impedance target) and its joint angles recorded.
 DemonstrationSummary record_scrape_demonstration(const scene::SceneSpec& scene, const ScrapeScript& script,
                                                  std::uint64_t seed, const std::filesystem::path& path);
 
-// The frame to record from a world's current state and its sensor's latest frame.
-io::RecordedFrame recorded_frame(const world::World& world, const sensors::TactileFrame& frame);
+// The frame to record from a world's current state and its sensor's latest frame; with the arm
+// of a scene with [robot] (robot::attach_scene_robot), also its joint angles.
+io::RecordedFrame recorded_frame(const world::World& world, const sensors::TactileFrame& frame,
+                                 const robot::ArmSim* arm = nullptr);
+// With `arm`, the header names the robot (its URDF file's name, not its path, so that the bytes
+// do not depend on where the checkout is) and its joints in the order of the frames' angles.
 io::RecordingHeader recording_header(const scene::SceneSpec& scene, const std::string& task, const std::string& source,
-                                     std::optional<std::uint64_t> seed, const SensorLayout& layout);
+                                     std::optional<std::uint64_t> seed, const SensorLayout& layout,
+                                     const robot::ArmSim* arm = nullptr);
 
 }  // namespace tactus::tasks

@@ -5,6 +5,7 @@
 
 #include "algorithms/common/angles.hpp"
 #include "algorithms/common/error.hpp"
+#include "engine/robot/scene_robot.hpp"
 
 namespace tactus::tasks {
 
@@ -25,7 +26,10 @@ ScrapeControl::ScrapeControl(const Skill& skill, scene::SceneSpec scene, Episode
 }
 
 // The sensor listens to the world: it goes first.
-ScrapeControl::~ScrapeControl() { sensor_.reset(); }
+ScrapeControl::~ScrapeControl() {
+  sensor_.reset();
+  arm_.reset();
+}
 
 void ScrapeControl::set_max_correction_m(double m) {
   if (!std::isfinite(m) || m < 0) throw InputError("scrape control: max_correction_m must be finite and >= 0, got " + std::to_string(m));
@@ -38,7 +42,9 @@ void ScrapeControl::reset(const Eigen::VectorXd& theta, std::uint64_t seed) {
                      std::to_string(skill_.feedback_size()));
   }
   sensor_.reset();
+  arm_.reset();
   world_ = std::make_unique<world::World>(scene_, seed);
+  arm_ = robot::attach_scene_robot(*world_);
   sensor_ = std::make_unique<sensors::TactileSensor>(*world_, scene_.tactile);
   const int k = skill_.components();
   warper_ = std::make_unique<ImageWarper>(sensor_->layout());

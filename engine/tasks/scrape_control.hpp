@@ -20,6 +20,7 @@
 #include "algorithms/dmp/coupled_dmp.hpp"
 #include "algorithms/tactile/alignment.hpp"
 #include "engine/scene/scene_spec.hpp"
+#include "engine/robot/arm_sim.hpp"
 #include "engine/sensors/tactile_sensor.hpp"
 #include "engine/tasks/episode.hpp"
 #include "engine/tasks/skill.hpp"
@@ -87,6 +88,8 @@ class ScrapeControl {
   [[nodiscard]] world::World& world() { return *world_; }
   [[nodiscard]] const world::World& world() const { return *world_; }
   [[nodiscard]] sensors::TactileSensor& sensor() { return *sensor_; }
+  // The arm carrying the gripper in scenes with [robot]; nullptr for the floating gripper.
+  [[nodiscard]] const robot::ArmSim* arm() const { return arm_.get(); }
 
  private:
   void on_frame(const sensors::TactileFrame& f);
@@ -97,6 +100,7 @@ class ScrapeControl {
   EpisodeOptions options_;
   double max_correction_m_ = 0.02;
   std::unique_ptr<world::World> world_;
+  std::unique_ptr<robot::ArmSim> arm_;  // scenes with [robot]; declared after world_: destroyed before it
   std::unique_ptr<sensors::TactileSensor> sensor_;
   std::unique_ptr<ImageWarper> warper_;
   std::unique_ptr<dmp::CoupledDmp> coupled_;

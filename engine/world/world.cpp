@@ -59,6 +59,7 @@ World::World(const scene::SceneSpec& spec, std::uint64_t seed, const WorldOption
   dynamics_->setForceUpdateAllAabbs(false);
 
   build_static_scenery();
+  if (spec_.gripper.geometry) apply_geometry(options_.gripper, *spec_.gripper.geometry);
   options_.gripper.pad_shift_m = spec_.gripper.pad_shift_m;
   gripper_ = std::make_unique<Gripper>(*dynamics_, bodies_, options_.gripper, spec_.gripper);
 

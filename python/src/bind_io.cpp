@@ -60,6 +60,12 @@ py::dict recording_dict(const io::Recording& rec) {
   header["physics_rate_hz"] = h.physics_rate_hz;
   header["sensor_rate_hz"] = h.sensor_rate_hz;
   header["info"] = h.info;
+  if (!h.joint_names.empty()) {
+    py::dict robot;
+    robot["urdf"] = h.robot_urdf;
+    robot["joints"] = h.joint_names;
+    header["robot"] = robot;
+  }
   py::dict out;
   out["header"] = header;
   out["layout"] = PyLayout{h.layout};
@@ -108,6 +114,19 @@ py::dict recording_dict(const io::Recording& rec) {
   out["target_position_m"] = target_p;
   out["target_quat_wxyz"] = target_q;
   out["object_in_hand"] = in_hand;
+  // The arm's joint angles (scenes with [robot]): (n, joints), NaN in frames without them; None
+  // for recordings of the floating gripper.
+  if (!h.joint_names.empty()) {
+    const auto joints = static_cast<Eigen::Index>(h.joint_names.size());
+    Eigen::MatrixXd q = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(n), joints, nan);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& fq = rec.frames[i].joint_q_rad;
+      if (fq.size() == joints) q.row(static_cast<Eigen::Index>(i)) = fq.transpose();
+    }
+    out["joint_q_rad"] = q;
+  } else {
+    out["joint_q_rad"] = py::none();
+  }
   out["normal_force_n"] = force;
   py::array_t<double> accel_g({static_cast<py::ssize_t>(n), py::ssize_t{2}, py::ssize_t{3}});
   for (std::size_t i = 0; i < n; ++i) {

@@ -48,6 +48,9 @@ class Recording:
     # Shear channels (sensors with shear, e.g. triaxial-4x4; docs/sensors.md), None without:
     shear_n: "np.ndarray | None" = None           # (n, pads, rows, cols, 2) each taxel's tangential force, x, y, N
     friction_force_n: "np.ndarray | None" = None  # (n, 2, 2) each pad's friction force (solver), x, y, N
+    # The arm's joint angles (scenes with an arm, e.g. scrape-arm), None for the floating gripper;
+    # header["robot"]["joints"] names the columns:
+    joint_q_rad: "np.ndarray | None" = None       # (n, joints) rad
     extra: dict = field(default_factory=dict)
 
     def __len__(self):
@@ -92,6 +95,10 @@ def _frames_table(d):
                     for c in range(cols_):
                         cols[f"shear_{axis}_p{pad}_r{r}_c{c}"] = s[:, k, i]
                         k += 1
+    # The arm's joint angles, one column per joint (q_a1_rad, ...), last.
+    if d.get("joint_q_rad") is not None:
+        for i, name in enumerate(d["header"]["robot"]["joints"]):
+            cols[f"q_{name}_rad"] = d["joint_q_rad"][:, i]
     return pd.DataFrame(cols)
 
 
@@ -100,7 +107,7 @@ def read_recording(path):
     Recording: `frames` is a pandas DataFrame with columns t, opening_m, hand_x_m .. hand_qz,
     target_x_m .. target_qz, object_x_cm, object_y_cm, object_angle_deg, normal_force_{0,1}_n,
     accel_{0,1}_{x,y,z}_g, p{pad}_r{row}_c{col} (kPa) and, for sensors with shear channels,
-    shear_x_p{pad}_r{row}_c{col} and shear_y_... (N): `frames.to_csv(path, index=False)` is a frames CSV
+    shear_x_p{pad}_r{row}_c{col} and shear_y_... (N), and in scenes with an arm q_{joint}_rad: `frames.to_csv(path, index=False)` is a frames CSV
     that `tactus-headless pca/similarity/phases --channels both` read. The arrays are numpy."""
     d = _core.io._read_recording(str(path))
     return Recording(path=str(path), header=d["header"], layout=d["layout"], truncated=d["truncated"],
@@ -109,7 +116,8 @@ def read_recording(path):
                      opening_m=d["opening_m"], accel_g=d["accel_g"], normal_force_n=d["normal_force_n"],
                      hand_position_m=d["hand_position_m"], hand_quat_wxyz=d["hand_quat_wxyz"],
                      target_position_m=d["target_position_m"], target_quat_wxyz=d["target_quat_wxyz"],
-                     object_in_hand=d["object_in_hand"], shear_n=d["shear_n"], friction_force_n=d["friction_force_n"])
+                     object_in_hand=d["object_in_hand"], shear_n=d["shear_n"], friction_force_n=d["friction_force_n"],
+                     joint_q_rad=d["joint_q_rad"])
 
 
 def collect_grasps(object, count, out=None, force_n=15.0, offset_cm=None, angle_min_deg=None, angle_max_deg=None,

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "algorithms/common/error.hpp"
 #include "temp_files.hpp"
@@ -139,6 +140,39 @@ TEST(RecordingEnd, AClosingLineThatDisagreesOrIsNotLastIsAnError) {
   EXPECT_NE(error_of(after).find("r.jsonl:6: a line after the closing line"), std::string::npos) << error_of(after);
   const std::string no_reason = text.substr(0, end_start) + R"({"end": {"frames": 3, "duration_s": 0.06}})" + "\n";
   EXPECT_NE(error_of(no_reason).find("reason"), std::string::npos) << error_of(no_reason);
+  fs::remove_all(dir.parent_path());
+}
+
+// Scenes with an arm record its joint angles: the header names the joints, each frame their angles
+// in that order; angles without named joints, or of another count, are errors naming the line.
+TEST(RecordingEnd, ArmJointAnglesRoundTripAndMustMatchTheNamedJoints) {
+  const fs::path dir = fresh_dir("joints");
+  io::RecordingHeader h = small_header();
+  h.robot_urdf = "lwr4_arm.urdf";
+  h.joint_names = {"a1", "a2"};
+  {
+    io::RecordingWriter w(dir / "r.jsonl", h);
+    io::RecordedFrame f = frame_at(h, 0.02);
+    f.joint_q_rad = Eigen::Vector2d(0.1, -2.0 / 3.0);
+    w.append(f);
+    w.close("finished");
+  }
+  const std::string text = slurp(dir / "r.jsonl");
+  const io::Recording r = io::parse_recording(text, "r.jsonl");
+  EXPECT_EQ(r.header.robot_urdf, "lwr4_arm.urdf");
+  EXPECT_EQ(r.header.joint_names, (std::vector<std::string>{"a1", "a2"}));
+  ASSERT_EQ(r.frames.size(), 1u);
+  EXPECT_EQ(r.frames[0].joint_q_rad, Eigen::Vector2d(0.1, -2.0 / 3.0));  // exact: JSON keeps every bit
+
+  std::string three = text;
+  const std::string q = "\"joint_q_rad\":[0.1,";
+  ASSERT_NE(three.find(q), std::string::npos) << text;
+  three.replace(three.find(q), q.size(), q + "0.5,");
+  EXPECT_NE(error_of(three).find("r.jsonl:2: field 'joint_q_rad'"), std::string::npos) << error_of(three);
+  std::string no_robot = text;
+  const std::size_t robot_at = no_robot.find(",\"robot\":");
+  no_robot.erase(robot_at, no_robot.find('}', robot_at) + 1 - robot_at);
+  EXPECT_NE(error_of(no_robot).find("names no robot joints"), std::string::npos) << error_of(no_robot);
   fs::remove_all(dir.parent_path());
 }
 

@@ -158,5 +158,34 @@ TEST_F(RobotCli, MalformedUrdfsExit2) {
                 {"mesh.urdf: <link name=\"base\"> <collision> #1 <mesh filename>: mesh file 'gone.stl' not found"});
 }
 
+// teach -> skill build -> learn with the arm (scrape-arm scenes), as a user runs it: the
+// recordings carry the arm's joints, and learning on the arm writes its report.
+TEST_F(RobotCli, TeachBuildLearnWithTheArm) {
+  const fs::path demos = dir_ / "demos", skill = dir_ / "skill.json", out = dir_ / "learn";
+  ASSERT_EQ(run({"teach", "--task", "scrape", "--scene", "scrape-arm", "--demos", "3", "--seed", "5", "--out", demos.string()}).status, 0);
+  std::ifstream in(demos / "demo_00.jsonl");
+  std::string header_line, frame_line;
+  std::getline(in, header_line);
+  std::getline(in, frame_line);
+  const auto header = nlohmann::json::parse(header_line);
+  EXPECT_EQ(header["scene"], "scrape-arm");
+  EXPECT_EQ(header["robot"]["urdf"], "lwr4_arm.urdf");
+  EXPECT_EQ(header["robot"]["joints"], nlohmann::json({"a1", "a2", "a3", "a4", "a5", "a6", "a7"}));
+  const auto frame = nlohmann::json::parse(frame_line);
+  ASSERT_EQ(frame["joint_q_rad"].size(), 7u);
+  // At the start the arm stands at the scene's rest posture's elbow (a4 = 90 deg, within IK's reach).
+  EXPECT_NEAR(frame["joint_q_rad"][3].get<double>(), M_PI / 2, 0.35);
+
+  ASSERT_EQ(run({"skill", "build", "--demos", demos.string(), "--out", skill.string()}).status, 0);
+  const auto s = nlohmann::json::parse(test::read_all(skill));
+  EXPECT_EQ(s["phases"]["phases"].get<int>(), 3) << "moving down, scraping, moving back";
+  const CliResult learned = run({"learn", "--skill", skill.string(), "--scene", "scrape-arm-elevated", "--updates", "1",
+                                 "--episodes", "4", "--runs", "1", "--seed", "3", "--json", "--out", out.string()});
+  ASSERT_EQ(learned.status, 0) << learned.err;
+  const auto j = nlohmann::json::parse(test::read_all(out / "learning_scrape-arm-elevated.json"));
+  ASSERT_EQ(j["sets"].size(), 2u);  // before learning, after one update
+  for (const auto& set : j["sets"]) EXPECT_TRUE(std::isfinite(set["mean_reward"].get<double>()));
+}
+
 }  // namespace
 }  // namespace tactus
