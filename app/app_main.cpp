@@ -20,6 +20,7 @@
 #include "app/frame_timer.hpp"
 #include "app/glfw_window.hpp"
 #include "app/input_script.hpp"
+#include "app/joint_table.hpp"
 #include "app/studio.hpp"
 #include "app/ui.hpp"
 #include "engine/io/atomic_file.hpp"
@@ -68,24 +69,6 @@ std::optional<double> process_age_s() {
     if (i == 22) return up - std::stod(field) / static_cast<double>(sysconf(_SC_CLK_TCK));
   }
   return std::nullopt;
-}
-
-std::optional<Eigen::Vector2d> resolve_anchor(Studio& studio, const std::string& name) {
-  const world::World& w = studio.session().world();
-  Eigen::Vector3d p;
-  if (name == "gripper") {
-    p = w.gripper().palm().frame_pose().translation();
-  } else if (name == "hand") {
-    p = w.gripper().hand_pose().translation();
-  } else if (name == "table") {
-    const auto& t = w.spec().table;
-    p = Eigen::Vector3d(t.center_m.x(), t.center_m.y(), t.height_m);
-  } else {
-    return std::nullopt;
-  }
-  const auto px = studio.camera().project(studio.last_viewport(), p);
-  if (!px || !studio.last_viewport().contains(px->x(), px->y())) return std::nullopt;
-  return px;
 }
 
 Json px_json(const std::optional<Eigen::Vector2d>& p) {
@@ -182,7 +165,7 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
     if (script) {
       ScriptOutput out;
       try {
-        script->apply(t_run, script_pointer, out, [&](const std::string& n) { return resolve_anchor(*studio, n); });
+        script->apply(t_run, script_pointer, out, [&](const std::string& n) { return studio->anchor_px(n); });
       } catch (const InputError& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         exit_code = 2;
@@ -237,7 +220,7 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
     glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     renderer->draw(studio->session().world(), studio->camera(), vp_fb, fb.y(), studio->render_options(),
-                   studio->shown_frame());
+                   studio->shown_frame(), studio->session().arm());
     if (profile) glFinish();
     const SteadyClock::time_point scene_end = SteadyClock::now();
     glViewport(0, 0, fb.x(), fb.y());
@@ -295,9 +278,9 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
       st["window_pos"] = {window->window_position().x(), window->window_position().y()};
       st["framebuffer"] = {fb.x(), fb.y()};
       st["viewport"] = {layout.viewport.x, layout.viewport.y, layout.viewport.width, layout.viewport.height};
-      st["gripper_px"] = px_json(resolve_anchor(*studio, "gripper"));
-      st["hand_px"] = px_json(resolve_anchor(*studio, "hand"));
-      st["table_px"] = px_json(resolve_anchor(*studio, "table"));
+      st["gripper_px"] = px_json(studio->anchor_px("gripper"));
+      st["hand_px"] = px_json(studio->anchor_px("hand"));
+      st["table_px"] = px_json(studio->anchor_px("table"));
       st["pid"] = static_cast<long long>(getpid());
       try {
         io::write_file_atomic(o.status, st.dump() + "\n");  // one line: easy for shell scripts
@@ -389,6 +372,15 @@ int run_app(const AppOptions& o, SteadyClock::time_point launched) {
                  {"max_lead_m", ds.max_lead_m}};
     const Eigen::Vector3d hand = sim.world().gripper().hand_pose().translation();
     s["final_hand_m"] = {hand.x(), hand.y(), hand.z()};
+    s["arm"] = nullptr;
+    if (const robot::ArmSim* arm = sim.arm()) {
+      Json joints = Json::array();
+      for (const JointRow& r : joint_rows(*arm)) {
+        joints.push_back({{"name", r.name}, {"angle_deg", r.angle_deg}, {"lower_deg", r.lower_deg},
+                          {"upper_deg", r.upper_deg}, {"torque_nm", r.torque_nm}, {"effort_nm", r.effort_nm}});
+      }
+      s["arm"] = {{"name", arm->model().name}, {"joints", joints}};
+    }
     s["screenshots"] = saved_screenshots;
     {
       RecordingController& rec = studio->recording();

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "algorithms/common/error.hpp"
+#include "engine/robot/scene_robot.hpp"
 
 namespace tactus::app {
 
@@ -21,21 +22,31 @@ SimSession::SimSession(const std::string& scene, std::uint64_t seed, SessionSett
 
 SimSession::~SimSession() {
   if (pending_.valid()) pending_.wait();
+  release_world();
+}
+
+void SimSession::release_world() {
   sensor_.reset();
+  arm_.reset();
   world_.reset();
 }
 
 SimSession::Built SimSession::build(const scene::SceneSpec& spec, std::uint64_t seed) {
   Built b;
   b.world = std::make_unique<world::World>(spec, seed);
+  // The arm before the sensor, as the headless commands attach them: its controller then runs
+  // before the sensor samples in each step's listeners. Building it here runs its inverse
+  // kinematics and URDF loading on the loader's thread too; the new world is nobody else's yet.
+  b.arm = robot::attach_scene_robot(*b.world);
   // The scene's sensor parameters, as the engine's tasks (episodes, demonstrations) build them.
   b.sensor = std::make_unique<sensors::TactileSensor>(*b.world, spec.tactile);
   return b;
 }
 
 void SimSession::install(Built built, std::string source) {
-  sensor_.reset();
+  release_world();
   world_ = std::move(built.world);
+  arm_ = std::move(built.arm);
   sensor_ = std::move(built.sensor);
   source_ = std::move(source);
   owed_s_ = 0.0;

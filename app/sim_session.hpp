@@ -3,7 +3,8 @@
 // Each UI frame hands over the wall time that passed; the session steps the fixed-rate physics
 // (1 kHz) to keep up, within a per-frame work budget, and reports when it falls behind instead of
 // stalling the UI. Loading a scene happens on a background thread (the old scene keeps running
-// until the new one is ready). No GUI code.
+// until the new one is ready). A scene with [robot] gets its arm attached wherever its world is
+// built (engine/robot/scene_robot.hpp), so the drag and every task steer the arm. No GUI code.
 #include <cstdint>
 #include <functional>
 #include <future>
@@ -12,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/robot/arm_sim.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/sensors/tactile_sensor.hpp"
 #include "engine/world/world.hpp"
@@ -42,6 +44,8 @@ class SimSession {
   [[nodiscard]] world::World& world() { return *world_; }
   [[nodiscard]] const world::World& world() const { return *world_; }
   [[nodiscard]] sensors::TactileSensor& sensor() { return *sensor_; }
+  // The arm carrying the gripper in scenes with [robot]; nullptr when the gripper floats.
+  [[nodiscard]] const robot::ArmSim* arm() const { return arm_.get(); }
   [[nodiscard]] const scene::SceneSpec& spec() const { return world_->spec(); }
   [[nodiscard]] const std::string& scene_source() const { return source_; }  // as given to load
   [[nodiscard]] std::uint64_t seed() const { return seed_; }
@@ -59,6 +63,7 @@ class SimSession {
   void poll();  // called every frame
   void load_now(const std::string& scene);  // synchronous; throws InputError
   // Replaces the world by one built elsewhere (a performed grasp); `label` names it in the UI.
+  // It is taken as built: no arm is attached to it (the grasp tasks use the floating gripper).
   void adopt(std::unique_ptr<world::World> world, std::unique_ptr<sensors::TactileSensor> sensor, std::string label);
 
   [[nodiscard]] bool running() const { return running_; }
@@ -84,20 +89,25 @@ class SimSession {
   [[nodiscard]] const SessionSettings& settings() const { return settings_; }
 
  private:
-  struct Built {
+  struct Built {  // members in the order they must be built; destroyed in reverse
     std::unique_ptr<world::World> world;
+    std::unique_ptr<robot::ArmSim> arm;
     std::unique_ptr<sensors::TactileSensor> sensor;
   };
   static Built build(const scene::SceneSpec& spec, std::uint64_t seed);
   void install(Built built, std::string source);
   void one_step();
+  void release_world();  // sensor, arm, world: each goes before what it holds on to
 
   SessionSettings settings_;
   Clock clock_;
   std::uint64_t seed_;
   std::string source_;
+  // Declared in build order, so destroyed sensor first, then the arm (it holds the world's
+  // bodies and step listener), then the world.
   std::unique_ptr<world::World> world_;
-  std::unique_ptr<sensors::TactileSensor> sensor_;  // destroyed before world_ (declared after)
+  std::unique_ptr<robot::ArmSim> arm_;
+  std::unique_ptr<sensors::TactileSensor> sensor_;
   long long generation_ = 0;
   std::future<Built> pending_;
   std::string pending_name_;

@@ -28,6 +28,24 @@ Studio::Studio(const StudioOptions& options)
       scene_names_(scene::scene_names()),
       scene_shown_(session_.scene_source()) {}
 
+std::optional<Eigen::Vector2d> Studio::anchor_px(const std::string& name) const {
+  const world::World& w = session_.world();
+  Eigen::Vector3d p;
+  if (name == "gripper") {
+    p = w.gripper().palm().frame_pose().translation();
+  } else if (name == "hand") {
+    p = w.gripper().hand_pose().translation();
+  } else if (name == "table") {
+    const auto& t = w.spec().table;
+    p = Eigen::Vector3d(t.center_m.x(), t.center_m.y(), t.height_m);
+  } else {
+    return std::nullopt;
+  }
+  const auto px = camera_.project(last_viewport_, p);
+  if (!px || !last_viewport_.contains(px->x(), px->y())) return std::nullopt;
+  return px;
+}
+
 double Studio::scale_max_kpa() const {
   if (!view_.auto_scale) return view_.tint_max_kpa;
   return monitor_.auto_scale_kpa();  // the rule is documented in docs/sensors.md

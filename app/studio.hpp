@@ -4,6 +4,7 @@
 // frame and by intents. The ImGui layer (ui.cpp, panels/) only draws this state and posts
 // intents; tests drive a Studio directly. No GUI code.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,7 @@ class Studio {
   void frame(const FrameInput& input);
 
   [[nodiscard]] SimSession& session() { return session_; }
+  [[nodiscard]] const SimSession& session() const { return session_; }
   [[nodiscard]] TeachController& teach() { return teach_; }
   [[nodiscard]] ViewportController& viewport() { return viewport_; }
   [[nodiscard]] TactileMonitor& monitor() { return monitor_; }
@@ -74,6 +76,10 @@ class Studio {
   [[nodiscard]] ViewSettings& view() { return view_; }
   [[nodiscard]] const render::Viewport& last_viewport() const { return last_viewport_; }
   [[nodiscard]] const std::vector<std::string>& scene_names() const { return scene_names_; }
+
+  // Window pixel of a named scene point of the input scripts (gripper: palm centre, hand: grasp
+  // centre, table: table centre) in the last frame's viewport; nullopt if unknown or off screen.
+  [[nodiscard]] std::optional<Eigen::Vector2d> anchor_px(const std::string& name) const;
 
   [[nodiscard]] double scale_max_kpa() const;  // the colour scale in use
   [[nodiscard]] render::RenderOptions render_options() const;

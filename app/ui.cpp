@@ -28,6 +28,7 @@ UiLayout compute_layout(int width, int height) {
 StudioUi::StudioUi() {
   left_.push_back(make_simulation_panel());
   left_.push_back(make_gripper_panel());
+  left_.push_back(make_joint_panel());
   left_.push_back(make_recording_panel());
   left_.push_back(make_learning_panel());
   left_.push_back(make_localization_panel());
@@ -63,6 +64,7 @@ void StudioUi::draw(Studio& studio, const FrameTimer& timer, const UiLayout& lay
     ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
     ImGui::Begin(name, nullptr, fixed);
     for (auto& p : panels) {
+      if (!p->visible(studio)) continue;
       const ImGuiTreeNodeFlags flags = p->open_by_default() ? ImGuiTreeNodeFlags_DefaultOpen : 0;
       if (open_all_) ImGui::SetNextItemOpen(true);
       if (ImGui::CollapsingHeader(p->title(), flags)) {

@@ -10,6 +10,7 @@
 #include "engine/render/image_file.hpp"
 #include "engine/render/offscreen_renderer.hpp"
 #include "algorithms/common/error.hpp"
+#include "engine/robot/scene_robot.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/sensors/tactile_sensor.hpp"
 #include "engine/world/world.hpp"
@@ -23,8 +24,9 @@ Command render_command() {
       "draw a scene as the studio shows it, into a PNG file, without a display (EGL)",
       "The scene is built with --seed, optionally simulated for --seconds, and drawn from the studio's\n"
       "default view (or the orbit camera given by --yaw/--pitch/--distance) with lighting, the floor\n"
-      "and table grids, the gripper's shadow and the pads' cells coloured by the tactile sensor's\n"
-      "pressure (viridis, 0 .. --tint-max kPa; the cells also show on the back of each jaw).\n"
+      "and table grids, the gripper's shadow, the arm of a scene with [robot] (its URDF visuals) and\n"
+      "the pads' cells coloured by the tactile sensor's pressure (viridis, 0 .. --tint-max kPa; the\n"
+      "cells also show on the back of each jaw).\n"
       "The same scene, seed and options give the same pixels.\n"
       "The image is written atomically (temporary file, then rename).",
       {{"--scene", "NAME|PATH", "scene to draw (e.g. scrape, grasp, calibration)"},
@@ -57,6 +59,7 @@ Command render_command() {
             const auto scene = scene::load_scene(args.text("--scene"));
             const double tint_max = args.number_or("--tint-max", 60.0, 1.0, 1000.0);
             world::World world(scene, args.seed());
+            const auto arm = robot::attach_scene_robot(world);  // scenes with [robot], as `simulate` runs them
             sensors::TactileSensor sensor(world);
             world.step_seconds(seconds);
             const sensors::TactileFrame& frame = sensor.read_now();
@@ -73,9 +76,9 @@ Command render_command() {
             render::OffscreenRenderer renderer;
             const auto t1 = std::chrono::steady_clock::now();
             const auto repeat = args.integer_or("--repeat", 1, 1, 10000);
-            cv::Mat image = renderer.render(world, camera, width, height, options, &frame, samples);
+            cv::Mat image = renderer.render(world, camera, width, height, options, &frame, samples, arm.get());
             const auto t2 = std::chrono::steady_clock::now();
-            for (long long i = 1; i < repeat; ++i) image = renderer.render(world, camera, width, height, options, &frame, samples);
+            for (long long i = 1; i < repeat; ++i) image = renderer.render(world, camera, width, height, options, &frame, samples, arm.get());
             const auto t3 = std::chrono::steady_clock::now();
             render::write_png(out_path, image);
             Json out;
@@ -84,6 +87,7 @@ Command render_command() {
             out["width"] = width;
             out["height"] = height;
             out["simulated_s"] = world.time_s();
+            out["arm"] = arm ? Json(arm->model().name) : Json(nullptr);
             out["max_pressure_kpa"] = frame.pressure.pressure_kpa.size() ? frame.pressure.pressure_kpa.maxCoeff() : 0.0;
             out["renderer"] = renderer.gl_renderer();
             out["context_s"] = std::chrono::duration<double>(t1 - t0).count();

@@ -21,10 +21,13 @@ class Panel {
   [[nodiscard]] virtual const char* title() const = 0;
   virtual void draw(PanelContext& ctx) = 0;
   [[nodiscard]] virtual bool open_by_default() const { return true; }
+  // A panel of something the scene may lack (the arm's joints) hides itself.
+  [[nodiscard]] virtual bool visible(const Studio& /*studio*/) const { return true; }
 };
 
 std::unique_ptr<Panel> make_simulation_panel();
 std::unique_ptr<Panel> make_gripper_panel();
+std::unique_ptr<Panel> make_joint_panel();
 std::unique_ptr<Panel> make_tactile_panel();
 std::unique_ptr<Panel> make_recording_panel();
 std::unique_ptr<Panel> make_learning_panel();

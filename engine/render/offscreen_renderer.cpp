@@ -14,7 +14,8 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 cv::Mat OffscreenRenderer::render(const world::World& world, const OrbitCamera& camera, int width, int height,
-                                  const RenderOptions& options, const sensors::TactileFrame* frame, int samples) {
+                                  const RenderOptions& options, const sensors::TactileFrame* frame, int samples,
+                                  const robot::ArmSim* arm) {
   context_.make_current();
   if (!framebuffer_ || framebuffer_->width() != width || framebuffer_->height() != height ||
       samples != samples_requested_) {
@@ -23,7 +24,7 @@ cv::Mat OffscreenRenderer::render(const world::World& world, const OrbitCamera& 
     samples_requested_ = samples;
   }
   framebuffer_->bind();
-  renderer_->draw(world, camera, Viewport{0, 0, width, height}, height, options, frame);
+  renderer_->draw(world, camera, Viewport{0, 0, width, height}, height, options, frame, arm);
   glFinish();
   return framebuffer_->read_bgr();
 }

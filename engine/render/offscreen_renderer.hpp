@@ -18,10 +18,10 @@ class OffscreenRenderer {
   ~OffscreenRenderer();
 
   // The world seen through `camera` as a width x height BGR image. Deterministic: the same world
-  // state, camera and size give the same pixels.
+  // state, camera and size give the same pixels. `arm`: as SceneRenderer::draw.
   cv::Mat render(const world::World& world, const OrbitCamera& camera, int width, int height,
                  const RenderOptions& options = {}, const sensors::TactileFrame* frame = nullptr,
-                 int samples = 4);
+                 int samples = 4, const robot::ArmSim* arm = nullptr);
 
   [[nodiscard]] std::string gl_renderer() const { return context_.renderer(); }
   [[nodiscard]] SceneRenderer& scene_renderer() { return *renderer_; }

@@ -2,11 +2,13 @@
 // Draws a World with OpenGL 3.3 core: every body's parts as lit meshes (tessellated once per
 // distinct geometry and cached on the GPU), a floor grid and a 10 cm grid on the table, planar
 // shadows of the gripper and tools on the surface below the hand, the pads' cells tinted by
-// pressure and the impedance target. The same class draws into the GLFW window of the studio and
+// pressure and the impedance target; and, given an arm (robot::ArmSim), its links' URDF visuals at
+// their measured poses (the arm's bodies are not World bodies). The same class draws into the GLFW window of the studio and
 // into the framebuffer object of headless rendering: it needs only a current GL 3.3 context.
 #include <memory>
 
 #include "engine/render/camera.hpp"
+#include "engine/robot/arm_sim.hpp"
 #include "engine/sensors/tactile_frame.hpp"
 #include "engine/world/world.hpp"
 
@@ -37,10 +39,11 @@ class SceneRenderer {
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   // Draws into the currently bound framebuffer, inside `viewport` (pixels, origin top-left, y
-  // down) of a framebuffer `framebuffer_height` pixels high. Clears only the viewport.
+  // down) of a framebuffer `framebuffer_height` pixels high. Clears only the viewport. `arm`, when
+  // given, must be attached to `world`; its visuals are read on its model's first draw and kept.
   void draw(const world::World& world, const OrbitCamera& camera, const Viewport& viewport,
             int framebuffer_height, const RenderOptions& options,
-            const sensors::TactileFrame* frame = nullptr);
+            const sensors::TactileFrame* frame = nullptr, const robot::ArmSim* arm = nullptr);
 
   [[nodiscard]] std::size_t cached_meshes() const;
   [[nodiscard]] const RenderStats& last_stats() const;

@@ -245,5 +245,23 @@ TEST_F(HeadlessImGui, RecordingLearningAndLocalizationPanelsDrawInEveryRecording
   std::filesystem::remove_all(dir);
 }
 
+TEST_F(HeadlessImGui, AnArmSceneDrawsItsJointPanelWhileTheGripperIsDragged) {
+  StudioOptions so;
+  so.scene = "scrape-arm";
+  so.clock = [] { return 0.0; };
+  Studio studio(so);
+  StudioUi ui;
+  ui.open_all_panels();
+  frame(studio, ui, 1000, 100, false);
+  const auto px = studio.anchor_px("gripper");
+  ASSERT_TRUE(px.has_value());
+  const float x = static_cast<float>(px->x()), y = static_cast<float>(px->y());
+  frame(studio, ui, x, y, false);
+  for (int i = 0; i < 20; ++i) frame(studio, ui, x + 3.0f * static_cast<float>(i), y, true);
+  EXPECT_TRUE(studio.teach().dragging()) << "the press on the arm's gripper in the viewport is a drag";
+  frame(studio, ui, x + 60.0f, y, false);
+  EXPECT_FALSE(studio.teach().dragging());
+}
+
 }  // namespace
 }  // namespace tactus::app
