@@ -152,7 +152,8 @@ void Studio::frame(const FrameInput& input) {
   skill_run_.update();
   learning_.poll();
   localization_.poll();
-  viewport_.update(input.pointer, input.ui_has_mouse, input.viewport, camera_, teach_, session_.world());
+  viewport_.update(input.pointer, input.ui_has_mouse, input.viewport, camera_, teach_, session_.world(),
+                   session_.arm());
   session_.advance(input.wall_dt_s);
 }
 

@@ -15,17 +15,21 @@ DragMode ViewportController::mode_for(const Modifiers& mods) {
 std::optional<render::PickHit> ViewportController::pick_grabbable(const render::OrbitCamera& camera,
                                                                   const render::Viewport& viewport,
                                                                   const Eigen::Vector2d& mouse_px,
-                                                                  const world::World& world) {
+                                                                  const world::World& world,
+                                                                  const robot::ArmSim* arm) {
   const Eigen::Vector3d hand = world.gripper().hand_pose().translation();
   const render::BodyFilter grabbable = [&hand](const world::SimBody& b) {
     if (render::is_gripper(b)) return true;
     return b.kind == world::BodyKind::kObject && (b.frame_pose().translation() - hand).norm() < kReachM;
   };
-  return render::pick(world, camera.ray(viewport, mouse_px.x(), mouse_px.y()), meshes_, grabbable);
+  static const std::vector<render::PlacedPart> kNoArm;
+  return render::pick(world, camera.ray(viewport, mouse_px.x(), mouse_px.y()), meshes_, grabbable,
+                      arm != nullptr ? arm_visuals_.place(*arm) : kNoArm);
 }
 
 void ViewportController::update(const PointerState& p, bool ui_has_mouse, const render::Viewport& viewport,
-                                render::OrbitCamera& camera, TeachController& teach, const world::World& world) {
+                                render::OrbitCamera& camera, TeachController& teach, const world::World& world,
+                                const robot::ArmSim* arm) {
   const PointerState prev = have_last_ ? last_ : p;
   const Eigen::Vector2d delta = p.position_px - prev.position_px;
   const bool inside = viewport.contains(p.position_px.x(), p.position_px.y());
@@ -64,7 +68,7 @@ void ViewportController::update(const PointerState& p, bool ui_has_mouse, const 
   // New presses.
   hovered_ = nullptr;
   if (gesture_ == Gesture::kNone && free) {
-    const auto hit = pick_grabbable(camera, viewport, p.position_px, world);
+    const auto hit = pick_grabbable(camera, viewport, p.position_px, world, arm);
     if (hit) hovered_ = hit->body;
     const bool left_pressed = p.left && !prev.left;
     const bool other_pressed = (p.right && !prev.right) || (p.middle && !prev.middle);

@@ -7,8 +7,10 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "engine/render/mesh.hpp"
+#include "engine/render/robot_visuals.hpp"
 #include "engine/world/world.hpp"
 
 namespace tactus::render {
@@ -40,9 +42,10 @@ struct PickHit {
 using BodyFilter = std::function<bool(const world::SimBody&)>;
 
 // Nearest hit of `ray` (world frame) on the bodies that pass `filter` (all bodies if empty).
-// Bodies that fail the filter still occlude: a hidden gripper behind the table is not picked.
+// Bodies that fail the filter still occlude: a hidden gripper behind the table is not picked; so do
+// `occluders` (an arm's placed visuals), which are never picked themselves.
 std::optional<PickHit> pick(const world::World& world, const Ray& ray, MeshCache& cache,
-                            const BodyFilter& filter = {});
+                            const BodyFilter& filter = {}, const std::vector<PlacedPart>& occluders = {});
 
 // The palm and the jaws.
 bool is_gripper(const world::SimBody& body);

@@ -88,4 +88,15 @@ void place_parts(const RobotVisuals& visuals, const std::vector<Eigen::Isometry3
   }
 }
 
+const RobotVisuals& RobotVisualsCache::get(const robot::RobotModel& model) {
+  auto it = by_file_.find(model.source);
+  if (it == by_file_.end()) it = by_file_.emplace(model.source, robot_visuals(model)).first;
+  return it->second;
+}
+
+const std::vector<PlacedPart>& RobotVisualsCache::place(const robot::ArmSim& arm) {
+  place_parts(get(arm.model()), arm.link_world_poses(), placed_);
+  return placed_;
+}
+
 }  // namespace tactus::render

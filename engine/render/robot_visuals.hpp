@@ -8,8 +8,11 @@
 // already reads for objects; any other mesh file that can be read is drawn as the box of its
 // bounds, and one that cannot be read is left out (counted, so a caller can say so).
 #include <Eigen/Geometry>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
+#include "engine/robot/arm_sim.hpp"
 #include "engine/robot/robot_model.hpp"
 #include "engine/scene/object_model.hpp"
 
@@ -39,5 +42,18 @@ struct PlacedPart {
 // `link_poses`: one world pose per link of the model the visuals came from (ArmSim::link_world_poses).
 void place_parts(const RobotVisuals& visuals, const std::vector<Eigen::Isometry3d>& link_poses,
                  std::vector<PlacedPart>& out);
+
+// Visuals by URDF file, each read once: a model's visuals depend on its file alone, and a reset or
+// reload of a scene makes a new ArmSim of the same file.
+class RobotVisualsCache {
+ public:
+  const RobotVisuals& get(const robot::RobotModel& model);
+  // The arm's visuals at its links' current world poses (valid until the next call).
+  const std::vector<PlacedPart>& place(const robot::ArmSim& arm);
+
+ private:
+  std::unordered_map<std::string, RobotVisuals> by_file_;
+  std::vector<PlacedPart> placed_;
+};
 
 }  // namespace tactus::render

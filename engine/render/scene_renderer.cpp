@@ -171,10 +171,7 @@ struct SceneRenderer::Impl {
   std::unordered_map<std::string, GpuMesh> gpu_meshes;
   std::vector<ColorVertex> lines, quads;  // reused every frame
   std::vector<const world::SimBody*> order;
-  // By URDF file: a model's visuals depend on its file alone, and a reset or reload of the scene
-  // makes a new ArmSim of the same file.
-  std::unordered_map<std::string, RobotVisuals> robots;
-  std::vector<PlacedPart> arm_parts;  // reused every frame
+  RobotVisualsCache robots;
   RenderStats stats;
   Eigen::Vector3d light = Eigen::Vector3d(0.30, -0.45, 1.0).normalized();
 
@@ -296,15 +293,6 @@ struct SceneRenderer::Impl {
     }
   }
 
-  void place_arm(const robot::ArmSim* arm) {
-    arm_parts.clear();
-    if (arm == nullptr) return;
-    const robot::RobotModel& model = arm->model();
-    auto it = robots.find(model.source);
-    if (it == robots.end()) it = robots.emplace(model.source, robot_visuals(model)).first;
-    place_parts(it->second, arm->link_world_poses(), arm_parts);
-  }
-
   void build_grids(const world::World& world) {
     lines.clear();
     const Eigen::Vector4f floor_line(0.22f, 0.23f, 0.25f, 1.0f);
@@ -366,7 +354,8 @@ void SceneRenderer::draw(const world::World& world, const OrbitCamera& camera, c
                          const robot::ArmSim* arm) {
   Impl& r = *impl_;
   r.stats = {};
-  r.place_arm(arm);
+  static const std::vector<PlacedPart> kNoArm;
+  const std::vector<PlacedPart>& arm_parts = arm != nullptr ? r.robots.place(*arm) : kNoArm;
   const int gl_y = framebuffer_height - (vp.y + vp.height);
   glViewport(vp.x, gl_y, vp.width, vp.height);
   glEnable(GL_SCISSOR_TEST);
@@ -413,7 +402,7 @@ void SceneRenderer::draw(const world::World& world, const OrbitCamera& camera, c
   // The arm first: near, and no shadow receiver.
   glStencilFunc(GL_ALWAYS, 0, 0xFF);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-  for (const PlacedPart& p : r.arm_parts) r.draw_part(*p.part, p.pose, p.part->color, 1.0f);
+  for (const PlacedPart& p : arm_parts) r.draw_part(*p.part, p.pose, p.part->color, 1.0f);
   for (const world::SimBody* body : order) {
     const bool receiver = is_scenery(*body) && body->name != "floor";
     glStencilFunc(GL_ALWAYS, receiver ? 1 : 0, 0xFF);
@@ -464,7 +453,7 @@ void SceneRenderer::draw(const world::World& world, const OrbitCamera& camera, c
           r.draw_part(part, frame_pose * part.pose, Eigen::Vector3f(0.05f, 0.05f, 0.08f), 0.35f, &shadow);
         }
       }
-      for (const PlacedPart& p : r.arm_parts) {
+      for (const PlacedPart& p : arm_parts) {
         r.draw_part(*p.part, p.pose, Eigen::Vector3f(0.05f, 0.05f, 0.08f), 0.35f, &shadow);
       }
       glDisable(GL_POLYGON_OFFSET_FILL);

@@ -140,5 +140,26 @@ TEST(ArmDrag, TurningTheHandFarPastWhatTheJointsAllowStopsThemInsideTheirLimits)
   EXPECT_GT(run.worst_limit_margin_rad, 0.0);
 }
 
+TEST(ArmDrag, TheArmHidesTheGripperBehindItFromTheMouse) {
+  Studio studio(options("scrape-arm"));
+  const world::World& w = studio.session().world();
+  const robot::ArmSim* arm = studio.session().arm();
+  // Seen from behind the arm's base, the upper arm stands between the camera and the hand.
+  render::OrbitCamera behind = studio.camera();
+  behind.yaw_deg = 90.0;
+  behind.pitch_deg = 15.0;
+  behind.distance_m = 2.2;
+  const render::Viewport vp = compute_layout(1280, 800).viewport;
+  const auto px = behind.project(vp, w.gripper().hand_pose().translation());
+  ASSERT_TRUE(px.has_value());
+  ViewportController& v = studio.viewport();
+  ASSERT_TRUE(v.pick_grabbable(behind, vp, *px, w).has_value()) << "without the arm the ray reaches the gripper";
+  EXPECT_FALSE(v.pick_grabbable(behind, vp, *px, w, arm).has_value()) << "the arm's link is in front of it";
+  // From the studio's own view the gripper is in front, and grabbable.
+  const auto front = studio.camera().project(vp, w.gripper().palm().frame_pose().translation());
+  ASSERT_TRUE(front.has_value());
+  EXPECT_TRUE(v.pick_grabbable(studio.camera(), vp, *front, w, arm).has_value());
+}
+
 }  // namespace
 }  // namespace tactus::app

@@ -15,19 +15,37 @@ namespace {
 
 struct Outcome {
   int status = -1;
-  std::string err;
+  std::string out, err;
 };
 
+std::string take_file(const std::string& path) {
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::filesystem::remove(path);
+  return text;
+}
+
 Outcome run(const std::string& args) {
-  const std::string err_file = std::filesystem::temp_directory_path() / ("tactus_render_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(TACTUS_HEADLESS_BIN) + " " + args + " > /dev/null 2> " + err_file;
+  const std::string base = std::filesystem::temp_directory_path() / ("tactus_render_" + std::to_string(::getpid()));
+  const std::string cmd = std::string(TACTUS_HEADLESS_BIN) + " " + args + " > " + base + ".out 2> " + base + ".err";
   const int rc = std::system(cmd.c_str());
   Outcome r;
   r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  std::filesystem::remove(err_file);
+  r.out = take_file(base + ".out");
+  r.err = take_file(base + ".err");
   return r;
+}
+
+// Pixels of the shipped arm's orange (red well above blue and green).
+int orange_pixels(const cv::Mat& bgr) {
+  int n = 0;
+  for (int y = 0; y < bgr.rows; ++y) {
+    for (int x = 0; x < bgr.cols; ++x) {
+      const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
+      n += (p[2] > 120 && p[2] - p[0] > 70 && p[2] - p[1] > 30) ? 1 : 0;
+    }
+  }
+  return n;
 }
 
 class RenderCommand : public ::testing::Test {
@@ -55,6 +73,22 @@ TEST_F(RenderCommand, WritesAPngOfTheRequestedSizeThatShowsTheScene) {
   int files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir_)) ++files;
   EXPECT_EQ(files, 1);
+}
+
+TEST_F(RenderCommand, AnArmSceneShowsItsArm) {
+  const auto arm = dir_ / "arm.png", floating = dir_ / "floating.png";
+  const std::string view = " --distance 2.6 --width 480 --height 300 --json --out ";
+  const Outcome r = run("render --scene scrape-arm" + view + arm.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"arm\":\"lwr4_class_arm\""), std::string::npos) << r.out;
+  const Outcome f = run("render --scene scrape" + view + floating.string());
+  ASSERT_EQ(f.status, 0) << f.err;
+  EXPECT_NE(f.out.find("\"arm\":null"), std::string::npos) << f.out;
+  // The same table and gripper; the arm's orange links only where there is an arm.
+  const int with_arm = orange_pixels(cv::imread(arm.string(), cv::IMREAD_COLOR));
+  const int without = orange_pixels(cv::imread(floating.string(), cv::IMREAD_COLOR));
+  EXPECT_GT(with_arm, 400) << "orange pixels of the arm";
+  EXPECT_LT(without, 20);
 }
 
 TEST_F(RenderCommand, SameSeedGivesTheSameFile) {

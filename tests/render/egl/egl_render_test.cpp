@@ -9,6 +9,7 @@
 
 #include "engine/render/default_view.hpp"
 #include "engine/render/offscreen_renderer.hpp"
+#include "engine/robot/scene_robot.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/sensors/tactile_sensor.hpp"
 #include "engine/world/world.hpp"
@@ -121,6 +122,44 @@ TEST_F(EglRender, PadsAreTintedByPressure) {
   const int d0 = grey.at<unsigned char>(int(px->y()), int(px->x()));
   const int d1 = grey.at<unsigned char>(int(px1->y()), int(px1->x()));
   EXPECT_GT(std::max(d0, d1), 10);
+}
+
+TEST_F(EglRender, TheArmIsDrawnInItsMaterialsWhereItsLinksAre) {
+  world::World w(scene::load_scene("scrape-arm"), 0);
+  const auto arm = robot::attach_scene_robot(w);
+  ASSERT_NE(arm, nullptr);
+  w.step_seconds(0.1);
+  OrbitCamera cam = default_view(w);
+  cam.distance_m = 2.6;  // the whole arm in view
+  const int width = 480, height = 320;
+  const Viewport vp{0, 0, width, height};
+  RenderOptions opt;
+  opt.shadows = false;
+  const cv::Mat without = renderer_->render(w, cam, width, height, opt);
+  const cv::Mat with = renderer_->render(w, cam, width, height, opt, nullptr, 4, arm.get());
+  EXPECT_EQ(cv::norm(with, renderer_->render(w, cam, width, height, opt, nullptr, 4, arm.get()), cv::NORM_INF), 0.0);
+
+  // At the centre of each link's visual the arm is drawn in the link's material: the file's orange
+  // links (red well above blue) and grey ones (red and blue alike).
+  const std::vector<Eigen::Isometry3d> poses = arm->link_world_poses();
+  int drawn = 0;
+  for (std::size_t l = 0; l < poses.size(); ++l) {
+    const auto& link = arm->model().links[l];
+    if (link.visuals.empty()) continue;
+    const auto px = cam.project(vp, poses[l] * link.visuals[0].origin.translation());
+    ASSERT_TRUE(px.has_value()) << link.name;
+    const cv::Vec3b a = pixel(with, *px), b = pixel(without, *px);
+    if (cv::norm(a, b, cv::NORM_INF) < 30) continue;  // hidden behind the gripper or another link
+    ++drawn;
+    const Eigen::Vector4f rgba = link.visuals[0].rgba;
+    const int red_minus_blue = int(a[2]) - int(a[0]);
+    if (rgba.x() - rgba.z() > 0.5f) {
+      EXPECT_GT(red_minus_blue, 60) << link.name << " should be orange at " << px->transpose();
+    } else {
+      EXPECT_LT(std::abs(red_minus_blue), 30) << link.name << " should be grey at " << px->transpose();
+    }
+  }
+  EXPECT_GE(drawn, 6) << "of the arm's 8 links with visuals";
 }
 
 }  // namespace
