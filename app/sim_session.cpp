@@ -53,6 +53,10 @@ void SimSession::install(Built built, std::string source) {
   ++generation_;
 }
 
+scene::ImpedanceSpec SimSession::hand_impedance() const {
+  return arm_ ? arm_->impedance() : world_->gripper().impedance();
+}
+
 void SimSession::load_now(const std::string& scene) {
   const scene::SceneSpec spec = scene::load_scene(scene);
   install(build(spec, seed_), scene);

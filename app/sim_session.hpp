@@ -46,6 +46,9 @@ class SimSession {
   [[nodiscard]] sensors::TactileSensor& sensor() { return *sensor_; }
   // The arm carrying the gripper in scenes with [robot]; nullptr when the gripper floats.
   [[nodiscard]] const robot::ArmSim* arm() const { return arm_.get(); }
+  // The Cartesian impedance that moves the hand: the arm's when it carries the gripper (it takes
+  // the gripper's over and zeroes the gripper's own), else the gripper's.
+  [[nodiscard]] scene::ImpedanceSpec hand_impedance() const;
   [[nodiscard]] const scene::SceneSpec& spec() const { return world_->spec(); }
   [[nodiscard]] const std::string& scene_source() const { return source_; }  // as given to load
   [[nodiscard]] std::uint64_t seed() const { return seed_; }

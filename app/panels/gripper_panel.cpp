@@ -42,7 +42,8 @@ class GripperPanel final : public Panel {
     ImGui::Text("hand %.1f, %.1f, %.1f cm", 100 * p.x(), 100 * p.y(), 100 * p.z());
     if (surface > 0) ImGui::Text("grasp centre %.1f cm above the surface", 100 * (p.z() - surface));
     const double lead = (g.target().translation() - p).norm();
-    ImGui::Text("target lead %.1f mm  (spring %.1f N)", 1000 * lead, lead * g.impedance().stiffness_n_per_m);
+    const double stiffness = s.session().hand_impedance().stiffness_n_per_m;
+    ImGui::Text("target lead %.1f mm  (spring %.1f N)", 1000 * lead, lead * stiffness);
 
     ImGui::Separator();
     if (teach.dragging()) {
@@ -50,10 +51,10 @@ class GripperPanel final : public Panel {
     } else {
       ImGui::TextDisabled("drag it: Shift = depth, Ctrl = turn");
     }
-    float max_force = static_cast<float>(teach.settings().max_lead_m * g.impedance().stiffness_n_per_m);
+    float max_force = static_cast<float>(teach.settings().max_lead_m * stiffness);
     ImGui::SetNextItemWidth(w - 100);
-    if (ImGui::SliderFloat("press limit", &max_force, 1.0f, 100.0f, "%.0f N")) {
-      teach.settings().max_lead_m = std::max(1e-4, max_force / g.impedance().stiffness_n_per_m);
+    if (ImGui::SliderFloat("press limit", &max_force, 1.0f, 100.0f, "%.0f N") && stiffness > 0.0) {
+      teach.settings().max_lead_m = std::max(1e-4, max_force / stiffness);
     }
     if (ImGui::IsItemHovered()) {
       ImGui::SetTooltip("the target stays within %.1f cm of the hand: at most this force when blocked",

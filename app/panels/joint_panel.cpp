@@ -35,7 +35,10 @@ class JointPanel final : public Panel {
     const robot::ArmSim* arm = ctx.studio.session().arm();
     if (arm == nullptr) return;
     const std::vector<JointRow> rows = joint_rows(*arm);
-    ImGui::TextDisabled("%s: angle, limits (deg); torque / effort (N m)", arm->model().name.c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s: angle and limits (deg); bar: the angle between the limits; torque / effort (N m)",
+                       arm->model().name.c_str());
+    ImGui::PopStyleColor();
     const float w = ImGui::GetContentRegionAvail().x;
     const float half = (w - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
     for (const JointRow& r : rows) {

@@ -11,6 +11,7 @@
 
 #include "app/input_script.hpp"
 #include "app/studio.hpp"
+#include "app/tactile_monitor.hpp"
 #include "app/ui.hpp"
 
 namespace tactus::app {
@@ -37,6 +38,10 @@ TEST(ArmSession, EveryWorldOfAnArmSceneGetsItsArmAndOthersNone) {
   EXPECT_EQ(s.arm()->model().dof(), 7);
   // The arm carries the gripper: its flange holds the hand where the scene put it.
   EXPECT_LT((s.world().gripper().hand_pose().translation() - Eigen::Vector3d(0.0, 0.0, 1.0)).norm(), 0.01);
+  // The arm took the gripper's impedance over: the drag's press limit and the gripper panel's
+  // spring read the arm's.
+  EXPECT_DOUBLE_EQ(s.world().gripper().impedance().stiffness_n_per_m, 0.0);
+  EXPECT_DOUBLE_EQ(s.hand_impedance().stiffness_n_per_m, 600.0);  // the scene's [gripper.impedance]
   s.step(200);
   const Eigen::VectorXd q_run = s.arm()->q();
 
@@ -50,6 +55,7 @@ TEST(ArmSession, EveryWorldOfAnArmSceneGetsItsArmAndOthersNone) {
   wait_for_load(s);
   EXPECT_EQ(s.spec().name, "scrape");
   EXPECT_EQ(s.arm(), nullptr);
+  EXPECT_GT(s.hand_impedance().stiffness_n_per_m, 0.0);
 
   s.request_load("scrape-arm-ramp");  // built on the loader's thread, arm included
   wait_for_load(s);
@@ -137,6 +143,20 @@ TEST(ArmDrag, TurningTheHandFarPastWhatTheJointsAllowStopsThemInsideTheirLimits)
   const robot::Joint& a7 = arm.model().joints[static_cast<std::size_t>(arm.model().movable[6])];
   EXPECT_LT(std::min(run.q_end[6] - a7.lower, a7.upper - run.q_end[6]), 0.15) << run.q_end.transpose();
   // ... and no joint passed a limit in any frame.
+  EXPECT_GT(run.worst_limit_margin_rad, 0.0);
+}
+
+TEST(ArmDrag, PressingTheHeldSpatulaOnTheTableThroughTheArmGivesContactAndTactileSignals) {
+  // The floating gripper's press script, on the arm: the heat maps' source (the tactile monitor)
+  // sees the pads of the gripper the arm carries.
+  Studio studio(options("scrape-arm"));
+  const ScriptedRun run = play(studio, script("press_into_table.script"));
+  const TactileTotals& t = studio.monitor().totals();
+  EXPECT_GT(t.frames, 200);  // 50 Hz over the 4.5 s run
+  EXPECT_GT(t.frames_with_pressure, t.frames / 2) << "the held spatula presses on both pads";
+  EXPECT_GT(t.max_surface_contact_n, 5.0) << "the blade was pushed onto the table";
+  EXPECT_GT(t.max_pressure_change_kpa, 2.0) << "and the pads felt the push";
+  EXPECT_GT(std::min(t.max_pressure_kpa[0], t.max_pressure_kpa[1]), 0.0);
   EXPECT_GT(run.worst_limit_margin_rad, 0.0);
 }
 

@@ -4,6 +4,7 @@
 // tactile signals, and its screenshot must show a scene (not a blank window). Frame rate and
 // launch time are in the summary (measured, not asserted).
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -143,6 +144,39 @@ TEST_F(StudioSmoke, InputScriptDragsTheGripperIntoTheTable) {
                           " > " + (dir_ / "log.txt").string() + " 2>&1";
   ASSERT_EQ(shell(cmd), 0) << "see " << dir_ / "log.txt";
   expect_pressed_into_table(summary(), dir_ / "screenshot.png");
+}
+
+TEST_F(StudioSmoke, InputScriptDragsTheHandOfTheArm) {
+  if (!have("Xvfb")) GTEST_SKIP() << "needs Xvfb";
+  const fs::path script = fs::path(TACTUS_TEST_DATA_DIR).parent_path() / "app" / "data" / "drag_arm.script";
+  const std::string cmd = with_xvfb() + TACTUS_APP_BIN + " --scene scrape-arm --input-script " + script.string() +
+                          " --summary " + (dir_ / "summary.json").string() + " --screenshot " +
+                          (dir_ / "screenshot.png").string() + " > " + (dir_ / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(shell(cmd), 0) << "see " << dir_ / "log.txt";
+  const auto s = summary();
+  EXPECT_EQ(s.at("drag").at("drags").get<int>(), 1) << s.dump(2);
+  // The scene puts the hand at (0, 0, 1.0) m; the drag (about 20 cm asked) took it along.
+  const auto& h = s.at("final_hand_m");
+  const Eigen::Vector3d hand(h[0].get<double>(), h[1].get<double>(), h[2].get<double>());
+  EXPECT_GT((hand - Eigen::Vector3d(0.0, 0.0, 1.0)).norm(), 0.08) << s.at("final_hand_m");
+  const auto& arm = s.at("arm");
+  ASSERT_TRUE(arm.is_object()) << s.dump(2);
+  ASSERT_EQ(arm.at("joints").size(), 7u);
+  for (const auto& j : arm.at("joints")) {
+    EXPECT_GT(j.at("angle_deg").get<double>(), j.at("lower_deg").get<double>()) << j.dump();
+    EXPECT_LT(j.at("angle_deg").get<double>(), j.at("upper_deg").get<double>()) << j.dump();
+    EXPECT_LE(std::abs(j.at("torque_nm").get<double>()), j.at("effort_nm").get<double>()) << j.dump();
+  }
+  const cv::Mat img = cv::imread((dir_ / "screenshot.png").string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(img.empty());
+  int orange = 0;  // the arm's orange links in the 3D view
+  for (int y = 0; y < img.rows; y += 2) {
+    for (int x = 0; x < img.cols; x += 2) {
+      const cv::Vec3b c = img.at<cv::Vec3b>(y, x);
+      orange += (c[2] > 120 && c[2] - c[0] > 70 && c[2] - c[1] > 30) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(orange, 500) << "the arm is drawn in the window";
 }
 
 TEST_F(StudioSmoke, RecordingPanelKeysRecordAndSaveADemonstrationOfThePress) {
