@@ -13,16 +13,11 @@
 #include "app/studio.hpp"
 #include "app/tactile_monitor.hpp"
 #include "app/ui.hpp"
+#include "tests/app/studio_options.hpp"
 
 namespace tactus::app {
 namespace {
 
-StudioOptions options(const std::string& scene) {
-  StudioOptions o;
-  o.scene = scene;
-  o.clock = [] { return 0.0; };  // physics never runs out of frame budget: deterministic tests
-  return o;
-}
 
 void wait_for_load(SimSession& s) {
   for (int i = 0; i < 1000 && s.loading(); ++i) {
@@ -113,7 +108,7 @@ ScriptedRun play(Studio& studio, const std::filesystem::path& script_file) {
 }
 
 TEST(ArmDrag, AScriptedDragMovesTheHandThroughTheArmsImpedanceWithinTheJointLimits) {
-  Studio studio(options("scrape-arm"));
+  Studio studio(deterministic_options("scrape-arm"));
   const ScriptedRun run = play(studio, script("drag_arm.script"));
   EXPECT_GT(run.frames_dragging, 120) << "the press landed on the gripper and dragged it";
   EXPECT_EQ(studio.teach().stats().drags, 1);
@@ -135,7 +130,7 @@ TEST(ArmDrag, AScriptedDragMovesTheHandThroughTheArmsImpedanceWithinTheJointLimi
 }
 
 TEST(ArmDrag, TurningTheHandFarPastWhatTheJointsAllowStopsThemInsideTheirLimits) {
-  Studio studio(options("scrape-arm"));
+  Studio studio(deterministic_options("scrape-arm"));
   const ScriptedRun run = play(studio, script("turn_arm_past_limit.script"));
   // The wrist's last joint was turned up to its limit (the controller's repulsion starts 0.1 rad
   // before it) ...
@@ -149,7 +144,7 @@ TEST(ArmDrag, TurningTheHandFarPastWhatTheJointsAllowStopsThemInsideTheirLimits)
 TEST(ArmDrag, PressingTheHeldSpatulaOnTheTableThroughTheArmGivesContactAndTactileSignals) {
   // The floating gripper's press script, on the arm: the heat maps' source (the tactile monitor)
   // sees the pads of the gripper the arm carries.
-  Studio studio(options("scrape-arm"));
+  Studio studio(deterministic_options("scrape-arm"));
   const ScriptedRun run = play(studio, script("press_into_table.script"));
   const TactileTotals& t = studio.monitor().totals();
   EXPECT_GT(t.frames, 200);  // 50 Hz over the 4.5 s run
@@ -161,7 +156,7 @@ TEST(ArmDrag, PressingTheHeldSpatulaOnTheTableThroughTheArmGivesContactAndTactil
 }
 
 TEST(ArmDrag, TheArmHidesTheGripperBehindItFromTheMouse) {
-  Studio studio(options("scrape-arm"));
+  Studio studio(deterministic_options("scrape-arm"));
   const world::World& w = studio.session().world();
   const robot::ArmSim* arm = studio.session().arm();
   // Seen from behind the arm's base, the upper arm stands between the camera and the hand.

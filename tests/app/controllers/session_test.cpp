@@ -7,6 +7,7 @@
 #include "app/shortcuts.hpp"
 #include "app/sim_session.hpp"
 #include "app/studio.hpp"
+#include "tests/app/studio_options.hpp"
 
 namespace tactus::app {
 namespace {
@@ -71,15 +72,9 @@ TEST(SimSession, LoadsAnotherSceneInTheBackgroundAndReportsBadOnes) {
   EXPECT_NE(s.load_error().find("nosuch"), std::string::npos) << s.load_error();
 }
 
-StudioOptions fake_clock(const std::string& scene) {
-  StudioOptions o;
-  o.scene = scene;
-  o.clock = [] { return 0.0; };
-  return o;
-}
 
 TEST(Studio, IntentsDriveTheSessionAndTheGripper) {
-  Studio s(fake_clock("scrape"));
+  Studio s(deterministic_options("scrape"));
   EXPECT_TRUE(s.session().running());
   s.apply(intent::TogglePlay{});
   EXPECT_FALSE(s.session().running());
@@ -116,7 +111,7 @@ TEST(Studio, IntentsDriveTheSessionAndTheGripper) {
 }
 
 TEST(Studio, KeyPressesBecomeIntentsUnlessTheGuiTypes) {
-  Studio s(fake_clock("scrape"));
+  Studio s(deterministic_options("scrape"));
   FrameInput in;
   in.viewport = {300, 0, 600, 800};
   in.keys = {{Key::kSpace, {}}};

@@ -9,16 +9,11 @@
 #include "app/studio.hpp"
 #include "app/tactile_monitor.hpp"
 #include "engine/render/default_view.hpp"
+#include "tests/app/studio_options.hpp"
 
 namespace tactus::app {
 namespace {
 
-StudioOptions options(const std::string& scene) {
-  StudioOptions o;
-  o.scene = scene;
-  o.clock = [] { return 0.0; };  // physics never runs out of frame budget: deterministic tests
-  return o;
-}
 
 const render::Viewport kViewport{300, 0, 600, 800};
 
@@ -30,7 +25,7 @@ Eigen::Vector2d pixel_of(const render::OrbitCamera& cam, const Eigen::Vector3d& 
 
 class Teach : public ::testing::Test {
  protected:
-  Teach() : studio(options("scrape")) {
+  Teach() : studio(deterministic_options("scrape")) {
     studio.session().set_running(false);  // the hand stays put while we check the geometry
     cam = studio.camera();
     hand = studio.session().world().gripper().hand_pose();
@@ -133,7 +128,7 @@ void frames(Studio& s, PointerState p, int n) {
 }
 
 TEST(TeachInSimulation, DraggingTheHeldToolOntoTheTableMakesContactAndTactileSignals) {
-  Studio s(options("scrape"));
+  Studio s(deterministic_options("scrape"));
   frames(s, {}, 15);  // settle a quarter second
   const auto* f0 = s.monitor().latest();
   ASSERT_NE(f0, nullptr);
@@ -178,7 +173,7 @@ TEST(TeachInSimulation, DraggingTheHeldToolOntoTheTableMakesContactAndTactileSig
 }
 
 TEST(TeachInSimulation, OpenJawsDropTheToolAndClosingGraspsAToolPlacedBetweenThem) {
-  Studio s(options("grasp"));
+  Studio s(deterministic_options("grasp"));
   world::World& w = s.session().world();
   world::SimBody* tool = w.held_object();
   ASSERT_NE(tool, nullptr);

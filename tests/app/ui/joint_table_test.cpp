@@ -9,6 +9,7 @@
 #include "app/joint_table.hpp"
 #include "app/panels/panel.hpp"
 #include "app/studio.hpp"
+#include "tests/app/studio_options.hpp"
 
 namespace tactus::app {
 namespace {
@@ -22,15 +23,9 @@ TEST(JointTable, FractionBetweenTheLimitsIsClampedAndSafeForAnEmptyRange) {
   EXPECT_DOUBLE_EQ(fraction_between(1.0, 2.0, 2.0), 0.5);
 }
 
-StudioOptions options(const std::string& scene) {
-  StudioOptions o;
-  o.scene = scene;
-  o.clock = [] { return 0.0; };
-  return o;
-}
 
 TEST(JointTable, RowsAreTheArmsJointsWithItsAnglesLimitsAndTorques) {
-  Studio studio(options("scrape-arm"));
+  Studio studio(deterministic_options("scrape-arm"));
   studio.session().step(300);  // the controller holds the arm against gravity
   const robot::ArmSim& arm = *studio.session().arm();
   const std::vector<JointRow> rows = joint_rows(arm);
@@ -61,7 +56,7 @@ TEST(JointTable, RowsAreTheArmsJointsWithItsAnglesLimitsAndTorques) {
 }
 
 TEST(JointTable, AJointNearItsLimitIsMarked) {
-  Studio studio(options("scrape-arm"));
+  Studio studio(deterministic_options("scrape-arm"));
   const robot::ArmSim& arm = *studio.session().arm();
   const std::vector<JointRow> rows = joint_rows(arm, 80.0);  // a margin wider than a4's 30 deg to its limit
   EXPECT_TRUE(rows[3].near_limit) << rows[3].angle_deg;
@@ -70,8 +65,8 @@ TEST(JointTable, AJointNearItsLimitIsMarked) {
 
 TEST(JointPanel, IsShownForScenesWithAnArmOnly) {
   const auto panel = make_joint_panel();
-  EXPECT_TRUE(panel->visible(Studio(options("scrape-arm"))));
-  EXPECT_FALSE(panel->visible(Studio(options("scrape"))));
+  EXPECT_TRUE(panel->visible(Studio(deterministic_options("scrape-arm"))));
+  EXPECT_FALSE(panel->visible(Studio(deterministic_options("scrape"))));
 }
 
 }  // namespace

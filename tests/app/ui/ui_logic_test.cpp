@@ -15,6 +15,7 @@
 #include "app/studio.hpp"
 #include "app/tactile_monitor.hpp"
 #include "app/ui.hpp"
+#include "tests/app/studio_options.hpp"
 
 namespace tactus::app {
 namespace {
@@ -196,9 +197,7 @@ class HeadlessImGui : public ::testing::Test {
 };
 
 TEST_F(HeadlessImGui, PanelsDrawAndTheirButtonsPostIntents) {
-  StudioOptions so;
-  so.scene = "scrape";
-  so.clock = [] { return 0.0; };
+  StudioOptions so = deterministic_options("scrape");
   Studio studio(so);
   StudioUi ui;
   for (int i = 0; i < 5; ++i) frame(studio, ui, 1000, 100, false);  // hover the heat map of pad 0: tooltip
@@ -220,9 +219,7 @@ TEST_F(HeadlessImGui, PanelsDrawAndTheirButtonsPostIntents) {
 TEST_F(HeadlessImGui, RecordingLearningAndLocalizationPanelsDrawInEveryRecordingState) {
   const auto dir = std::filesystem::temp_directory_path() / ("tactus_ui_rec_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  StudioOptions so;
-  so.scene = "scrape";
-  so.clock = [] { return 0.0; };
+  StudioOptions so = deterministic_options("scrape");
   so.recording.dir = dir;
   Studio studio(so);
   StudioUi ui;
@@ -246,9 +243,7 @@ TEST_F(HeadlessImGui, RecordingLearningAndLocalizationPanelsDrawInEveryRecording
 }
 
 TEST_F(HeadlessImGui, AnArmSceneDrawsItsJointPanelWhileTheGripperIsDragged) {
-  StudioOptions so;
-  so.scene = "scrape-arm";
-  so.clock = [] { return 0.0; };
+  StudioOptions so = deterministic_options("scrape-arm");
   Studio studio(so);
   StudioUi ui;
   ui.open_all_panels();
