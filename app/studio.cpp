@@ -24,7 +24,7 @@ Studio::Studio(const StudioOptions& options)
       recording_(session_, options.recording, options.clock),
       skill_run_(session_),
       localization_(session_),
-      camera_(render::default_view(session_.world())),
+      camera_(render::default_view(session_.world(), session_.arm())),
       scene_names_(scene::scene_names()),
       scene_shown_(session_.scene_source()) {}
 
@@ -102,7 +102,7 @@ void Studio::apply(const Intent& intent) {
                      viewport_.cancel(teach_);
                    }
                  },
-                 [&](const intent::ResetView&) { camera_ = render::default_view(session_.world()); },
+                 [&](const intent::ResetView&) { camera_ = render::default_view(session_.world(), session_.arm()); },
                  [&](const intent::ToggleTint&) { view_.tint_pads = !view_.tint_pads; },
                  [&](const intent::ToggleHelp&) { view_.show_help = !view_.show_help; },
                  [&](const intent::Screenshot& s) { screenshots_.push_back(s.path); },
@@ -139,7 +139,7 @@ void Studio::frame(const FrameInput& input) {
   if (session_.scene_source() != scene_shown_) {  // a newly loaded scene: look at it
     scene_shown_ = session_.scene_source();
     viewport_.cancel(teach_);
-    camera_ = render::default_view(session_.world());
+    camera_ = render::default_view(session_.world(), session_.arm());
   }
   monitor_.update();
   recording_.update(input.wall_dt_s);

@@ -63,7 +63,7 @@ Command render_command() {
             sensors::TactileSensor sensor(world);
             world.step_seconds(seconds);
             const sensors::TactileFrame& frame = sensor.read_now();
-            render::OrbitCamera camera = render::default_view(world);
+            render::OrbitCamera camera = render::default_view(world, arm.get());
             camera.yaw_deg = args.number_or("--yaw", camera.yaw_deg, -360.0, 360.0);
             camera.pitch_deg = args.number_or("--pitch", camera.pitch_deg, -89.0, 89.0);
             camera.distance_m = args.number_or("--distance", camera.distance_m, 0.08, 15.0);

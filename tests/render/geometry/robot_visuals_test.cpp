@@ -6,10 +6,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include "engine/render/default_view.hpp"
 #include "engine/render/mesh.hpp"
 #include "engine/render/robot_visuals.hpp"
+#include "engine/robot/scene_robot.hpp"
 #include "engine/robot/urdf_loader.hpp"
 #include "engine/scene/scene_spec.hpp"
+#include "engine/world/world.hpp"
 
 namespace tactus::render {
 namespace {
@@ -70,6 +73,26 @@ TEST(RobotVisuals, PlacedPartsSitAtTheirLinksWorldPoses) {
     EXPECT_EQ(placed[k].part, &v.parts[k].part);
     EXPECT_TRUE(placed[k].pose.isApprox(poses[static_cast<std::size_t>(v.parts[k].link)] * v.parts[k].part.pose));
   }
+}
+
+TEST(RobotVisuals, TheDefaultViewOfAnArmSceneHasTheWholeArmInTheStudiosNarrowView) {
+  world::World w(scene::load_scene("scrape-arm"), 0);
+  const auto arm = robot::attach_scene_robot(w);
+  const OrbitCamera floating = default_view(w), with_arm = default_view(w, arm.get());
+  EXPECT_EQ(with_arm.yaw_deg, floating.yaw_deg);  // the same direction, from farther
+  EXPECT_GT(with_arm.distance_m, floating.distance_m);
+  const Viewport vp{0, 0, 600, 800};  // the 3D view of a 1280 x 800 window
+  const auto inside = [&](const OrbitCamera& cam, const Eigen::Vector3d& p) {
+    const auto px = cam.project(vp, p);
+    return px && px->x() > 0 && px->x() < vp.width && px->y() > 0 && px->y() < vp.height;
+  };
+  int cut_off = 0;
+  for (const Eigen::Isometry3d& p : arm->link_world_poses()) {
+    EXPECT_TRUE(inside(with_arm, p.translation())) << p.translation().transpose();
+    cut_off += inside(floating, p.translation()) ? 0 : 1;
+  }
+  EXPECT_GT(cut_off, 0) << "the gripper's own view leaves part of the arm out";
+  EXPECT_TRUE(inside(with_arm, w.gripper().hand_pose().translation()));
 }
 
 class MeshVisuals : public ::testing::Test {
