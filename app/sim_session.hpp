@@ -4,7 +4,8 @@
 // (1 kHz) to keep up, within a per-frame work budget, and reports when it falls behind instead of
 // stalling the UI. Loading a scene happens on a background thread (the old scene keeps running
 // until the new one is ready). A scene with [robot] gets its arm attached wherever its world is
-// built (engine/robot/scene_robot.hpp), so the drag and every task steer the arm. No GUI code.
+// built (engine/robot/scene_robot.hpp), so whatever steers the gripper's target in the session's
+// world (the drag, a skill run) steers the arm. No GUI code.
 #include <cstdint>
 #include <functional>
 #include <future>
