@@ -24,9 +24,27 @@ Studio::Studio(const StudioOptions& options)
       recording_(session_, options.recording, options.clock),
       skill_run_(session_),
       localization_(session_),
-      camera_(render::default_view(session_.world())),
+      camera_(render::default_view(session_.world(), session_.arm())),
       scene_names_(scene::scene_names()),
       scene_shown_(session_.scene_source()) {}
+
+std::optional<Eigen::Vector2d> Studio::anchor_px(const std::string& name) const {
+  const world::World& w = session_.world();
+  Eigen::Vector3d p;
+  if (name == "gripper") {
+    p = w.gripper().palm().frame_pose().translation();
+  } else if (name == "hand") {
+    p = w.gripper().hand_pose().translation();
+  } else if (name == "table") {
+    const auto& t = w.spec().table;
+    p = Eigen::Vector3d(t.center_m.x(), t.center_m.y(), t.height_m);
+  } else {
+    return std::nullopt;
+  }
+  const auto px = camera_.project(last_viewport_, p);
+  if (!px || !last_viewport_.contains(px->x(), px->y())) return std::nullopt;
+  return px;
+}
 
 double Studio::scale_max_kpa() const {
   if (!view_.auto_scale) return view_.tint_max_kpa;
@@ -84,7 +102,7 @@ void Studio::apply(const Intent& intent) {
                      viewport_.cancel(teach_);
                    }
                  },
-                 [&](const intent::ResetView&) { camera_ = render::default_view(session_.world()); },
+                 [&](const intent::ResetView&) { camera_ = render::default_view(session_.world(), session_.arm()); },
                  [&](const intent::ToggleTint&) { view_.tint_pads = !view_.tint_pads; },
                  [&](const intent::ToggleHelp&) { view_.show_help = !view_.show_help; },
                  [&](const intent::Screenshot& s) { screenshots_.push_back(s.path); },
@@ -121,7 +139,7 @@ void Studio::frame(const FrameInput& input) {
   if (session_.scene_source() != scene_shown_) {  // a newly loaded scene: look at it
     scene_shown_ = session_.scene_source();
     viewport_.cancel(teach_);
-    camera_ = render::default_view(session_.world());
+    camera_ = render::default_view(session_.world(), session_.arm());
   }
   monitor_.update();
   recording_.update(input.wall_dt_s);
@@ -134,7 +152,8 @@ void Studio::frame(const FrameInput& input) {
   skill_run_.update();
   learning_.poll();
   localization_.poll();
-  viewport_.update(input.pointer, input.ui_has_mouse, input.viewport, camera_, teach_, session_.world());
+  viewport_.update(input.pointer, input.ui_has_mouse, input.viewport, camera_, teach_, session_.world(),
+                   session_.arm());
   session_.advance(input.wall_dt_s);
 }
 

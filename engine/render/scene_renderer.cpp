@@ -9,6 +9,7 @@
 #include "engine/render/colormap.hpp"
 #include "engine/render/gl.hpp"
 #include "engine/render/picking.hpp"
+#include "engine/render/robot_visuals.hpp"
 
 namespace tactus::render {
 
@@ -170,6 +171,7 @@ struct SceneRenderer::Impl {
   std::unordered_map<std::string, GpuMesh> gpu_meshes;
   std::vector<ColorVertex> lines, quads;  // reused every frame
   std::vector<const world::SimBody*> order;
+  RobotVisualsCache robots;
   RenderStats stats;
   Eigen::Vector3d light = Eigen::Vector3d(0.30, -0.45, 1.0).normalized();
 
@@ -348,9 +350,12 @@ std::size_t SceneRenderer::cached_meshes() const { return impl_->gpu_meshes.size
 const RenderStats& SceneRenderer::last_stats() const { return impl_->stats; }
 
 void SceneRenderer::draw(const world::World& world, const OrbitCamera& camera, const Viewport& vp,
-                         int framebuffer_height, const RenderOptions& options, const sensors::TactileFrame* frame) {
+                         int framebuffer_height, const RenderOptions& options, const sensors::TactileFrame* frame,
+                         const robot::ArmSim* arm) {
   Impl& r = *impl_;
   r.stats = {};
+  static const std::vector<PlacedPart> kNoArm;
+  const std::vector<PlacedPart>& arm_parts = arm != nullptr ? r.robots.place(*arm) : kNoArm;
   const int gl_y = framebuffer_height - (vp.y + vp.height);
   glViewport(vp.x, gl_y, vp.width, vp.height);
   glEnable(GL_SCISSOR_TEST);
@@ -394,6 +399,10 @@ void SceneRenderer::draw(const world::World& world, const OrbitCamera& camera, c
   for (const auto& b : world.bodies()) {
     if (is_scenery(*b) && b->name == "floor") order.push_back(b.get());
   }
+  // The arm first: near, and no shadow receiver.
+  glStencilFunc(GL_ALWAYS, 0, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  for (const PlacedPart& p : arm_parts) r.draw_part(*p.part, p.pose, p.part->color, 1.0f);
   for (const world::SimBody* body : order) {
     const bool receiver = is_scenery(*body) && body->name != "floor";
     glStencilFunc(GL_ALWAYS, receiver ? 1 : 0, 0xFF);
@@ -443,6 +452,9 @@ void SceneRenderer::draw(const world::World& world, const OrbitCamera& camera, c
         for (const auto& part : body->parts) {
           r.draw_part(part, frame_pose * part.pose, Eigen::Vector3f(0.05f, 0.05f, 0.08f), 0.35f, &shadow);
         }
+      }
+      for (const PlacedPart& p : arm_parts) {
+        r.draw_part(*p.part, p.pose, Eigen::Vector3f(0.05f, 0.05f, 0.08f), 0.35f, &shadow);
       }
       glDisable(GL_POLYGON_OFFSET_FILL);
       glDepthMask(GL_TRUE);
