@@ -102,7 +102,8 @@ void RecordingController::start() {
   take_index_ = next_index();
   take_path_ = settings_.dir / numbered("take", take_index_, ".jsonl");
   const world::World& w = session_.world();
-  io::RecordingHeader header = tasks::recording_header(w.spec(), settings_.task, "person", session_.seed(), *sensor_->layout());
+  io::RecordingHeader header = tasks::recording_header(w.spec(), settings_.task, "person", session_.seed(), *sensor_->layout(),
+                                                         session_.arm());
   header.info["grip_force_n"] = w.gripper().grip_force_n();
   header.info["start_time_s"] = w.time_s();
   // Flushing by wall time is the writer's job as frames come; update() flushes too, so that a
@@ -172,7 +173,7 @@ void RecordingController::discard() {
 void RecordingController::on_frame(const sensors::TactileFrame& f) {
   if (state_ != TakeState::kRecording) return;
   try {
-    writer_->append(tasks::recorded_frame(session_.world(), f));
+    writer_->append(tasks::recorded_frame(session_.world(), f, session_.arm()));
   } catch (const std::exception& e) {
     // A full disk or a vanished folder must not take the simulation down: the take ends here,
     // with what reached the file.

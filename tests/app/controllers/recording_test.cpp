@@ -90,6 +90,38 @@ TEST_F(Recording, TheTakeOnDiskIsReadableWhileItIsRecorded) {
   EXPECT_EQ(io::read_recording(dir / "demo_00.jsonl").frames.size(), 50u);
 }
 
+// A person's take in an arm scene holds the arm's joint angles, as teach's recordings do.
+TEST(RecordingWithTheArm, ATakeHoldsTheJointAnglesTheArmHad) {
+  const fs::path dir = fs::temp_directory_path() / ("tactus_app_rec_arm_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  double now = 0.0;
+  StudioOptions o;
+  o.scene = "scrape-arm";
+  o.recording.dir = dir;
+  o.clock = [&now] { return now; };
+  Studio studio(o);
+  const auto frame = [&] {
+    studio.session().set_running(false);
+    FrameInput in;
+    in.viewport = {300, 0, 600, 800};
+    studio.frame(in);
+  };
+  ASSERT_NE(studio.session().arm(), nullptr);
+  studio.post(intent::ToggleRecording{});
+  frame();
+  studio.session().step(20 * 10);  // 10 tactile frames
+  const Eigen::VectorXd q_now = studio.session().arm()->q();
+  studio.post(intent::StopRecording{});
+  frame();
+  const io::Recording take = io::read_recording(studio.recording().take_path());
+  EXPECT_EQ(take.header.robot_urdf, "lwr4_arm.urdf");
+  ASSERT_EQ(take.header.joint_names.size(), 7u);
+  ASSERT_EQ(take.frames.size(), 10u);
+  for (const auto& f : take.frames) ASSERT_EQ(f.joint_q_rad.size(), 7);
+  EXPECT_EQ(take.frames.back().joint_q_rad, q_now);  // the last frame came at the last step
+  fs::remove_all(dir);
+}
+
 TEST_F(Recording, DiscardDeletesTheTakeAndNumbersNeverCollide) {
   RecordingController& rec = studio.recording();
   rec.start();
