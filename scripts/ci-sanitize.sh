@@ -51,6 +51,7 @@ ASAN_GTEST_EXCLUDE=(
   'Scraping.LearningBeatsZeroFeedbackOnTheElevatedTable'  # learning: ThreadedLearning.*, ScrapingCli
   'Scraping.LearningGivesTheSameBytesOnOneOrTwoThreads'   # ThreadedLearning.EpisodesOnTwoThreads...
   'Scraping.VotingAlignmentLocalizesEachFirstImage*'      # voting: tests/headless/localize, localization replay
+  'ArmTasks.LearningOnTheArmBeatsNoFeedbackOnTheElevatedTable'  # 50 arm episodes: RobotCli.TeachBuildLearnWithTheArm
 )
 # Under TSan nothing is left out now that InHandActions builds its fixture once.
 TSAN_EXCLUDE=()
