@@ -14,6 +14,7 @@
 
 #include "bindings.hpp"
 #include "algorithms/common/error.hpp"
+#include "engine/robot/scene_robot.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/sensors/sensor_file.hpp"
 #include "engine/sensors/tactile_sensor.hpp"
@@ -156,6 +157,7 @@ std::vector<py::ssize_t> PyFrame::image_shape(const char* what) const {
 
 PyWorld::PyWorld(const scene::SceneSpec& spec, std::uint64_t seed_in) : seed(seed_in) {
   world = std::make_unique<world::World>(spec, seed);
+  arm = robot::attach_scene_robot(*world);  // scenes with [robot]: the arm carries the gripper, as in the CLI
   sensor = std::make_unique<sensors::TactileSensor>(*world, spec.tactile);
 }
 
@@ -167,6 +169,7 @@ PyWorld::~PyWorld() {
   renderer.reset();
 #endif
   sensor.reset();  // before the world it listens to
+  arm.reset();
   world.reset();
 }
 
@@ -519,6 +522,22 @@ void bind_world(py::module_& m) {
           "The last complete sensor frame (the sensor publishes at the scene's sensor rate, 50 Hz: every\n"
           "20 steps at 1 kHz), as a TactileFrame snapshot. now=True completes a frame from the current state\n"
           "instead (as `render` and `grasp` read a settled grasp).")
+      .def_property_readonly("joint_names", [](const PyWorld& w) -> std::optional<std::vector<std::string>> {
+        if (!w.arm) return std::nullopt;
+        std::vector<std::string> names;
+        for (int j : w.arm->model().movable) names.push_back(w.arm->model().joints[static_cast<std::size_t>(j)].name);
+        return names;
+      }, "the arm's movable joints in the order of joint_q_rad (scenes with [robot], e.g. scrape-arm); None without an arm")
+      .def_property_readonly("joint_q_rad", [](PyWorld& w) -> std::optional<Eigen::VectorXd> {
+        std::lock_guard lock(w.mutex);
+        if (!w.arm) return std::nullopt;
+        return w.arm->q();
+      }, "the arm's joint angles now (a copy), rad; None without an arm")
+      .def_property_readonly("joint_torques_nm", [](PyWorld& w) -> std::optional<Eigen::VectorXd> {
+        std::lock_guard lock(w.mutex);
+        if (!w.arm) return std::nullopt;
+        return w.arm->torques();
+      }, "the torques the arm's controller applies in this step (a copy), N m; None without an arm")
       .def_property_readonly("frame_count", [](PyWorld& w) {
         std::lock_guard lock(w.mutex);
         return w.sensor->frame_count();
@@ -533,9 +552,9 @@ void bind_world(py::module_& m) {
             {
               std::lock_guard lock(w.mutex);
               if (!w.renderer) w.renderer = std::make_unique<render::OffscreenRenderer>();
-              const render::OrbitCamera camera = render::default_view(*w.world);
+              const render::OrbitCamera camera = render::default_view(*w.world, w.arm.get());
               render::RenderOptions options;
-              bgr = w.renderer->render(*w.world, camera, width, height, options, &w.sensor->latest());
+              bgr = w.renderer->render(*w.world, camera, width, height, options, &w.sensor->latest(), 4, w.arm.get());
             }
             py::array_t<std::uint8_t> out({height, width, 3});
             auto* dst = out.mutable_data();

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/robot/arm_sim.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/sensors/tactile_sensor.hpp"
 #include "engine/world/world.hpp"
@@ -33,6 +34,7 @@ struct PyWorld {
   std::uint64_t seed = 0;
   std::mutex mutex;
   std::unique_ptr<world::World> world;
+  std::unique_ptr<robot::ArmSim> arm;  // scenes with [robot]; destroyed after the sensor, before world
   std::unique_ptr<sensors::TactileSensor> sensor;  // destroyed before world
 #ifdef TACTUS_HAVE_RENDER
   std::unique_ptr<render::OffscreenRenderer> renderer;  // made by the first render()

@@ -1,5 +1,6 @@
-"""Recordings of the arm scenes in Python (docs/recordings.md, docs/robots.md): the arm's joint
-angles come with the frames, named by the header, and agree with the file's lines."""
+"""The arm scenes in Python (docs/robots.md, docs/recordings.md): a World of an arm scene carries the
+gripper on the arm and reports its joints, and recordings hold the joint angles, named by the header
+and agreeing with the file's lines."""
 import json
 
 import numpy as np
@@ -28,3 +29,21 @@ def test_floating_gripper_recordings_have_no_joint_angles(tmp_path):
     rec = tactus.io.read_recording(sorted((tmp_path / "demos").glob("*.jsonl"))[0])
     assert rec.joint_q_rad is None and "robot" not in rec.header
     assert not any(c.startswith("q_") for c in rec.frames.columns)
+
+
+def test_world_of_an_arm_scene_moves_the_hand_through_the_arm():
+    world = tactus.World("scrape-arm", seed=0)
+    assert world.joint_names == [f"a{i}" for i in range(1, 8)]
+    q0 = world.joint_q_rad
+    g = world.gripper
+    start, quat = g.hand_pose
+    goal = start + np.array([0.05, 0.0, 0.0])
+    g.set_target(goal, quat)
+    world.step(3000)
+    # The arm's impedance settles the hand near the still target (tests/engine/robot: within 2 mm),
+    # turning the joints to get there, inside their limits' torques.
+    assert np.linalg.norm(g.hand_pose.position_m - goal) < 0.002
+    assert np.abs(world.joint_q_rad - q0).max() > np.radians(1)
+    assert world.joint_torques_nm.shape == (7,)
+    floating = tactus.World("scrape", seed=0)
+    assert floating.joint_q_rad is None and floating.joint_names is None and floating.joint_torques_nm is None
