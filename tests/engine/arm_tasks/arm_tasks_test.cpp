@@ -17,6 +17,7 @@
 #include "engine/tasks/episode.hpp"
 #include "engine/tasks/learning.hpp"
 #include "engine/tasks/skill.hpp"
+#include "../scraping/taught_skill.hpp"
 
 namespace tactus {
 namespace {
@@ -25,31 +26,17 @@ class ArmTasks : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::filesystem::temp_directory_path() / ("tactus_arm_tasks_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-    const auto scene = scene::load_scene("scrape-arm");
-    std::vector<std::string> names;
-    for (int i = 0; i < 4; ++i) {
-      const auto path = dir_ / ("demo_" + std::to_string(i) + ".jsonl");
-      summaries_.push_back(tasks::record_scrape_demonstration(scene, tasks::ScrapeScript{}, 100 + i, path));
-      demos_.push_back(io::read_recording(path));
-      names.push_back(path.string());
-    }
-    skill_ = new tasks::Skill(tasks::build_skill(demos_, names, {}));
+    taught_ = testing::teach_scrape_skill(scene::load_scene("scrape-arm"), dir_).release();
   }
   static void TearDownTestSuite() {
-    delete skill_;
-    demos_.clear();
+    delete taught_;
     std::filesystem::remove_all(dir_);
   }
   static std::filesystem::path dir_;
-  static std::vector<tasks::DemonstrationSummary> summaries_;
-  static std::vector<io::Recording> demos_;
-  static tasks::Skill* skill_;
+  static testing::TaughtSkill* taught_;
 };
 std::filesystem::path ArmTasks::dir_;
-std::vector<tasks::DemonstrationSummary> ArmTasks::summaries_;
-std::vector<io::Recording> ArmTasks::demos_;
-tasks::Skill* ArmTasks::skill_ = nullptr;
+testing::TaughtSkill* ArmTasks::taught_ = nullptr;
 
 double angle_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle();
@@ -63,7 +50,7 @@ TEST_F(ArmTasks, DemonstrationsRecordTheJointAnglesThatPutTheHandWhereItWas) {
   const world::GripperParams gp;  // the scene's gripper is the built-in one
   const Eigen::Isometry3d hand_in_flange = robot::gripper_hand_in_flange(gp.pad_size_y_m, gp.palm_gap_m, gp.palm_size_m.y());
   const Eigen::Isometry3d base = scene.robot->base_pose();
-  for (const io::Recording& rec : demos_) {
+  for (const io::Recording& rec : taught_->demos) {
     EXPECT_EQ(rec.header.robot_urdf, "lwr4_arm.urdf");
     ASSERT_EQ(rec.header.joint_names.size(), 7u);
     for (int i = 0; i < 7; ++i) {
@@ -95,25 +82,16 @@ TEST_F(ArmTasks, DemonstrationsRecordTheJointAnglesThatPutTheHandWhereItWas) {
 }
 
 TEST_F(ArmTasks, TheSkillFromArmDemonstrationsFindsTheThreePhases) {
-  const auto& s = *skill_;
-  ASSERT_EQ(s.phase_count(), 3);
-  int matched = 0;
-  for (std::size_t d = 0; d < summaries_.size(); ++d) {
-    const auto& b = s.phase_summary.demo_boundaries_s[d];
-    ASSERT_EQ(b.size(), 4u);
-    const bool down = std::abs(b[1] - summaries_[d].approach_end_s) < 0.7;
-    const bool back = std::abs(b[2] - summaries_[d].scrape_end_s) < 0.7;
-    matched += (down && back) ? 1 : 0;
-  }
-  EXPECT_GE(matched, 3) << "demonstrations whose phases match the script";
-  for (const auto& summary : summaries_) EXPECT_GT(summary.max_normal_force_n, 5.0);  // the blade pressed on the table
+  ASSERT_EQ(taught_->skill->phase_count(), 3);
+  EXPECT_GE(testing::demos_whose_phases_match_the_script(*taught_->skill, taught_->summaries), 3);
+  for (const auto& summary : taught_->summaries) EXPECT_GT(summary.max_normal_force_n, 5.0);  // the blade pressed on the table
 }
 
 TEST_F(ArmTasks, EpisodesOnTheArmFollowTheSkillAndFeelTheHigherTable) {
-  const tasks::EpisodeRunner plain(*skill_, scene::load_scene("scrape-arm"));
-  const tasks::EpisodeRunner elevated(*skill_, scene::load_scene("scrape-arm-elevated"));
-  const auto a = plain.run(Eigen::VectorXd::Zero(skill_->feedback_size()), 7, true);
-  const auto b = elevated.run(Eigen::VectorXd::Zero(skill_->feedback_size()), 7);
+  const tasks::EpisodeRunner plain(*taught_->skill, scene::load_scene("scrape-arm"));
+  const tasks::EpisodeRunner elevated(*taught_->skill, scene::load_scene("scrape-arm-elevated"));
+  const auto a = plain.run(Eigen::VectorXd::Zero(taught_->skill->feedback_size()), 7, true);
+  const auto b = elevated.run(Eigen::VectorXd::Zero(taught_->skill->feedback_size()), 7);
   ASSERT_EQ(a.status, tasks::EpisodeStatus::kOk) << a.message;
   EXPECT_GT(a.reward, -3.0);
   EXPECT_LT(b.reward, 3.0 * a.reward);
@@ -132,15 +110,10 @@ TEST_F(ArmTasks, LearningOnTheArmBeatsNoFeedbackOnTheElevatedTable) {
   o.runs = 1;
   o.threads = 2;
   const auto scene = scene::load_scene("scrape-arm-elevated");
-  const auto r = tasks::learn_feedback(*skill_, scene, o, 11);
+  const auto r = tasks::learn_feedback(*taught_->skill, scene, o, 11);
   ASSERT_EQ(r.sets.size(), 5u);
-  const tasks::EpisodeRunner runner(*skill_, scene);
-  double learned = 0, zero = 0;
-  for (std::uint64_t seed : {901, 902, 903}) {
-    learned += runner.run(r.final_mean_over_runs, seed).reward;
-    zero += runner.run(Eigen::VectorXd::Zero(skill_->feedback_size()), seed).reward;
-  }
-  EXPECT_GT(learned, zero);
+  const testing::LearnedAndZero rewards = testing::learned_and_zero_rewards(*taught_->skill, scene, r.final_mean_over_runs);
+  EXPECT_GT(rewards.learned, rewards.zero);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "engine/tasks/episode.hpp"
 #include "engine/tasks/learning.hpp"
 #include "engine/tasks/skill.hpp"
+#include "taught_skill.hpp"
 
 namespace tactus {
 namespace {
@@ -22,24 +23,16 @@ class Scraping : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::filesystem::temp_directory_path() / ("tactus_scraping_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-    const auto scene = scene::load_scene("scrape");
-    std::vector<io::Recording> demos;
-    std::vector<std::string> names;
-    for (int i = 0; i < 4; ++i) {
-      const auto path = dir_ / ("demo_" + std::to_string(i) + ".jsonl");
-      summaries_.push_back(tasks::record_scrape_demonstration(scene, tasks::ScrapeScript{}, 100 + i, path));
-      demos.push_back(io::read_recording(path));
-      names.push_back(path.string());
-    }
-    report_ = new tasks::SkillBuildReport;
-    skill_ = new tasks::Skill(tasks::build_skill(demos, names, {}, report_));
+    taught_ = testing::teach_scrape_skill(scene::load_scene("scrape"), dir_).release();
+    summaries_ = taught_->summaries;
+    report_ = &taught_->report;
+    skill_ = taught_->skill.get();
   }
   static void TearDownTestSuite() {
-    delete skill_;
-    delete report_;
+    delete taught_;
     std::filesystem::remove_all(dir_);
   }
+  static testing::TaughtSkill* taught_;
   static std::filesystem::path dir_;
   static std::vector<tasks::DemonstrationSummary> summaries_;
   static tasks::Skill* skill_;
@@ -49,23 +42,13 @@ std::filesystem::path Scraping::dir_;
 std::vector<tasks::DemonstrationSummary> Scraping::summaries_;
 tasks::Skill* Scraping::skill_ = nullptr;
 tasks::SkillBuildReport* Scraping::report_ = nullptr;
+testing::TaughtSkill* Scraping::taught_ = nullptr;
 
 TEST_F(Scraping, SkillFindsDownScrapeAndBackInOrder) {
   const auto& s = *skill_;
   ASSERT_EQ(s.phase_count(), 3);
   ASSERT_EQ(s.feedback_size(), 18);
-  int matched = 0;
-  for (std::size_t d = 0; d < summaries_.size(); ++d) {
-    const auto& b = s.phase_summary.demo_boundaries_s[d];
-    ASSERT_EQ(b.size(), 4u);
-    EXPECT_LT(b[1], b[2]);
-    // Contact begins a little before the scripted end of the approach (the target goes below the
-    // touching height) and ends shortly after the scripted end of the stroke.
-    const bool down = std::abs(b[1] - summaries_[d].approach_end_s) < 0.7;
-    const bool back = std::abs(b[2] - summaries_[d].scrape_end_s) < 0.7;
-    matched += (down && back) ? 1 : 0;
-  }
-  EXPECT_GE(matched, 3) << "demonstrations whose phases match the script";
+  EXPECT_GE(testing::demos_whose_phases_match_the_script(s, summaries_), 3);
   // Kernels follow the phases in time order.
   EXPECT_EQ(s.phases.phase_of(0), 0);
   EXPECT_EQ(s.phases.phase_of(s.phases.kernels() - 1), 2);
@@ -104,14 +87,8 @@ TEST_F(Scraping, LearningBeatsZeroFeedbackOnTheElevatedTable) {
   const auto r = tasks::learn_feedback(*skill_, scene, o, 11);
   ASSERT_EQ(r.sets.size(), 5u);
   EXPECT_GT(r.sets.back().mean, r.sets.front().mean);  // the sets improve as the policy learns
-  // The learned weights (the policy's mean) against no feedback, on the same worlds.
-  const tasks::EpisodeRunner runner(*skill_, scene);
-  double learned = 0, zero = 0;
-  for (std::uint64_t seed : {901, 902, 903}) {
-    learned += runner.run(r.final_mean_over_runs, seed).reward;
-    zero += runner.run(Eigen::VectorXd::Zero(18), seed).reward;
-  }
-  EXPECT_GT(learned, zero);
+  const testing::LearnedAndZero rewards = testing::learned_and_zero_rewards(*skill_, scene, r.final_mean_over_runs);
+  EXPECT_GT(rewards.learned, rewards.zero);
 }
 
 TEST_F(Scraping, LearningGivesTheSameBytesOnOneOrTwoThreads) {
