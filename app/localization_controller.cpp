@@ -210,7 +210,9 @@ void LocalizationController::poll() {
     if (auto r = grasp_job_.take_result()) {
       shown_ = r->shown;
       if (r->session) {
-        // The grasp's world becomes the studio's scene: the viewport shows the tool as it is held.
+        // The grasp's world becomes the studio's scene: the viewport shows the tool as it is held
+        // (by the hand alone: an arm would have to move with its world, and the grasp scene has none).
+        r->session->arm.reset();
         session_.adopt(std::move(r->session->world), std::move(r->session->sensor), "grasp: " + settings.object);
       }
     } else {

@@ -15,6 +15,7 @@ Command grasp_command() {
       "two pad centres; x along the pad columns, y along the rows towards the fingertips) with its\n"
       "handle axis at ANGLE degrees from the x axis; then the jaws close and the object settles.",
       {{"--object", "NAME|PATH", "hammer, screwdriver, tape, saw, spatula, probe, or an object file"},
+       {"--scene", "NAME|PATH", "scene whose gripper, table and sensor grip it (default grasp; e.g. grasp-narrow)"},
        {"--x", "CM", "x of the object frame in the hand plane, -30 .. 30 (it may lie off the pads)"},
        {"--y", "CM", "y of the object frame in the hand plane, -30 .. 30"},
        {"--angle", "DEG", "handle angle from the hand x axis, -360 .. 360"},
@@ -32,10 +33,11 @@ Command grasp_command() {
             req.grip_force_n = args.number_or("--force", 15.0, 0.5, 200.0);
             req.settle_s = args.number_or("--settle", 0.5, 0.0, 10.0);
             const std::string png = args.text_or("--png", "");
-            auto session = tasks::perform_grasp(req, args.seed());
+            auto session = tasks::perform_grasp(scene::load_scene(args.text_or("--scene", "grasp")), req, args.seed());
             const tasks::GraspOutcome& outcome = session.outcome;
             Json out;
             out["object"] = req.object.name;
+            out["scene"] = session.world->spec().name;
             out["requested_pose"] = in_hand_json(req.pose);
             out["true_pose"] = in_hand_json(outcome.true_pose);
             out["opening_m"] = outcome.opening_m;

@@ -2,6 +2,8 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "engine/robot/scene_robot.hpp"
+
 namespace tactus::tasks {
 
 int contact_points_between(world::World& world, const world::SimBody& a, const world::SimBody& b) {
@@ -41,6 +43,7 @@ GraspSession perform_grasp(const scene::SceneSpec& base, const GraspRequest& req
   GraspSession session;
   session.world = std::make_unique<world::World>(spec, seed, options);
   world::World& world = *session.world;
+  session.arm = robot::attach_scene_robot(world);
   session.sensor = std::make_unique<sensors::TactileSensor>(world, spec.tactile);
   // One full frame period, so the frame is a real column scan of the settled grasp.
   const long long frames = session.sensor->frame_count();

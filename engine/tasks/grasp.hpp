@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "engine/robot/arm_sim.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/sensors/tactile_sensor.hpp"
 #include "engine/world/world.hpp"
@@ -29,16 +30,18 @@ struct GraspOutcome {
 // outcome and the first full tactile frame read after settling.
 struct GraspSession {
   std::unique_ptr<world::World> world;
+  std::unique_ptr<robot::ArmSim> arm;  // scenes with [robot]: attached after the grip; destroyed before world
   std::unique_ptr<sensors::TactileSensor> sensor;
   GraspOutcome outcome;
   sensors::TactileFrame frame;
 };
 
-// Performs the grasp in `base` (its objects replaced by the requested one; its gripper, table and
-// [tactile] settings kept), by default the "grasp" scene.
 // `base` with the request's object alone, at its in-hand pose, and its grip force: the scene
 // every grasp of a request is simulated in.
 scene::SceneSpec grasp_scene(const scene::SceneSpec& base, const GraspRequest& request);
+// Performs the grasp in `base` (its objects replaced by the requested one; its gripper, a URDF
+// gripper's shape included, table, [tactile] settings and arm kept), by default the "grasp" scene.
+// A scene's arm takes the hand over once the object is gripped (the grip itself is the hand's).
 GraspSession perform_grasp(const GraspRequest& request, std::uint64_t seed);
 GraspSession perform_grasp(const scene::SceneSpec& base, const GraspRequest& request, std::uint64_t seed);
 

@@ -161,8 +161,9 @@ PyWorld::PyWorld(const scene::SceneSpec& spec, std::uint64_t seed_in) : seed(see
   sensor = std::make_unique<sensors::TactileSensor>(*world, spec.tactile);
 }
 
-PyWorld::PyWorld(std::unique_ptr<world::World> w, std::unique_ptr<sensors::TactileSensor> s, std::uint64_t seed_in)
-    : seed(seed_in), world(std::move(w)), sensor(std::move(s)) {}
+PyWorld::PyWorld(std::unique_ptr<world::World> w, std::unique_ptr<robot::ArmSim> a,
+                 std::unique_ptr<sensors::TactileSensor> s, std::uint64_t seed_in)
+    : seed(seed_in), world(std::move(w)), arm(std::move(a)), sensor(std::move(s)) {}
 
 PyWorld::~PyWorld() {
 #ifdef TACTUS_HAVE_RENDER
@@ -608,7 +609,8 @@ void bind_world(py::module_& m) {
         out["grip_force_n"] = session.outcome.grip_force_n;
         out["contact_count"] = session.outcome.contact_count;
         out["frame"] = PyFrame::snapshot(session.frame);
-        out["world"] = std::make_shared<PyWorld>(std::move(session.world), std::move(session.sensor), static_cast<std::uint64_t>(seed));
+        out["world"] = std::make_shared<PyWorld>(std::move(session.world), std::move(session.arm), std::move(session.sensor),
+                                                 static_cast<std::uint64_t>(seed));
         return out;
       },
       py::arg("object"), py::arg("x_cm"), py::arg("y_cm"), py::arg("angle_deg"), py::arg("force_n") = 15.0,

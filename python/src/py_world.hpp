@@ -26,7 +26,8 @@ namespace tactus::python {
 // `mutex` serializes access, since step() runs without the GIL.
 struct PyWorld {
   PyWorld(const scene::SceneSpec& spec, std::uint64_t seed);
-  PyWorld(std::unique_ptr<world::World> world, std::unique_ptr<sensors::TactileSensor> sensor, std::uint64_t seed);
+  PyWorld(std::unique_ptr<world::World> world, std::unique_ptr<robot::ArmSim> arm,
+          std::unique_ptr<sensors::TactileSensor> sensor, std::uint64_t seed);
   ~PyWorld();
   PyWorld(const PyWorld&) = delete;
   PyWorld& operator=(const PyWorld&) = delete;

@@ -187,5 +187,26 @@ TEST_F(RobotCli, TeachBuildLearnWithTheArm) {
   for (const auto& set : j["sets"]) EXPECT_TRUE(std::isfinite(set["mean_reward"].get<double>()));
 }
 
+
+// `grasp --scene` grips with that scene's gripper: the narrow gripper's 3 x 5 cm pads on the hex
+// key, read through its 12 x 20 cells; with the arm scene the arm holds the hand after the grip.
+TEST_F(RobotCli, GraspTakesTheScenesGripper) {
+  const auto narrow = run_json({"grasp", "--scene", "grasp-narrow", "--object", "hex_key", "--x", "0", "--y", "-2",
+                                "--angle", "-90", "--force", "10", "--json"});
+  EXPECT_EQ(narrow["scene"], "grasp-narrow");
+  const auto& pads = narrow["frame"]["pads"];
+  ASSERT_EQ(pads.size(), 2u);
+  EXPECT_EQ(pads[0]["rows"], 20);
+  EXPECT_EQ(pads[0]["cols"], 12);
+  EXPECT_GT(narrow["contact_count"].get<int>(), 0);
+  EXPECT_NEAR(narrow["true_pose"]["y_cm"].get<double>(), -2.0, 0.2);
+  const auto arm = run_json({"grasp", "--scene", "scrape-arm", "--object", "spatula", "--x", "0", "--y", "6.5",
+                             "--angle", "90", "--json"});
+  EXPECT_EQ(arm["scene"], "scrape-arm");
+  EXPECT_NEAR(arm["true_pose"]["y_cm"].get<double>(), 6.5, 0.5);
+  EXPECT_GT(arm["contact_count"].get<int>(), 0);
+  EXPECT_EQ(run({"grasp", "--scene", "no-such-scene", "--object", "hex_key", "--x", "0", "--y", "0", "--angle", "0"}).status, 2);
+}
+
 }  // namespace
 }  // namespace tactus
