@@ -119,7 +119,11 @@ scene::GripperGeometry parallel_gripper_geometry(const RobotModel& g) {
   const Link& palm = g.links[0];
   const int hand = g.link_index("hand");
   if (hand < 0) fail(g, "<robot name=\"" + g.name + "\">", "a gripper needs a link \"hand\" (the grasp centre) fixed to the palm");
-  const Joint& hand_joint = g.joints[static_cast<std::size_t>(g.links[static_cast<std::size_t>(hand)].parent_joint)];
+  const int hand_parent_joint = g.links[static_cast<std::size_t>(hand)].parent_joint;
+  if (hand_parent_joint < 0) {
+    fail(g, link_element(g.links[static_cast<std::size_t>(hand)]), "the hand (the grasp centre) cannot be the root link; the root is the palm");
+  }
+  const Joint& hand_joint = g.joints[static_cast<std::size_t>(hand_parent_joint)];
   if (hand_joint.type != JointType::kFixed || hand_joint.parent != 0) {
     fail(g, joint_element(hand_joint), "the hand link must hang on the root link (the palm) by a fixed joint");
   }

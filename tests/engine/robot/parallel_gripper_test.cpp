@@ -179,6 +179,14 @@ TEST_F(BadGripperUrdf, EachRuleNamesItsElement) {
   EXPECT_NE(e.find("<joint name=\"jaw_1_joint\">: one jaw joint must mimic the other with multiplier 1"), std::string::npos) << e;
   e = error_of_edit(R"(<axis xyz="0 0 1"/>)", R"(<axis xyz="0 1 0"/>)");
   EXPECT_NE(e.find("<joint name=\"jaw_1_joint\">: a jaw must slide along the hand's +z axis"), std::string::npos) << e;
+  {  // the grasp centre renamed and the palm (the root) called "hand"
+    std::string xml = slurp(kRobots / "narrow_gripper.urdf");
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"\"hand\"", "\"centre\""}, {"\"palm\"", "\"hand\""}}) {
+      for (std::size_t at = xml.find(from); at != std::string::npos; at = xml.find(from, at + to.size())) xml.replace(at, from.size(), to);
+    }
+    e = error_of(parse_urdf(xml, dir_ / "g.urdf"));
+    EXPECT_NE(e.find("<link name=\"hand\">: the hand (the grasp centre) cannot be the root link"), std::string::npos) << e;
+  }
   e = error_of_edit("pad_1", "tip_1");
   EXPECT_NE(e.find("<link name=\"jaw_1\">: a jaw needs a pad frame"), std::string::npos) << e;
   e = error_of_edit(R"(<mass value="0.08"/>)", R"(<mass value="0.01"/>)");
