@@ -104,6 +104,14 @@ py::array_t<T> readonly_view(std::vector<py::ssize_t> shape, const T* data, cons
   return a;
 }
 
+// A tactus.Scene, or a scene name/path, as the `scene` argument of `who`.
+scene::SceneSpec scene_of(const py::object& scene, const char* who) {
+  if (py::isinstance<py::str>(scene)) return scene::load_scene(scene.cast<std::string>());
+  if (py::isinstance<scene::SceneSpec>(scene)) return scene.cast<const scene::SceneSpec&>();
+  throw py::type_error(std::string(who) + ": scene must be a tactus.Scene or a scene name/path (str), got " +
+                       std::string(py::str(py::type::of(scene).attr("__name__"))));
+}
+
 }  // namespace
 
 scene::SceneSpec scene_with_sensor(scene::SceneSpec spec, const std::string& sensor, const std::string& where) {
@@ -441,15 +449,7 @@ void bind_world(py::module_& m) {
       "sensor. The same scene and seed give the same states, as in the CLI.")
       .def(py::init([](const py::object& scene, long long seed, std::optional<std::string> sensor) {
              checked_integer("tactus.World", "seed", seed, 0, std::numeric_limits<long long>::max());
-             scene::SceneSpec spec;
-             if (py::isinstance<py::str>(scene)) {
-               spec = scene::load_scene(scene.cast<std::string>());
-             } else if (py::isinstance<scene::SceneSpec>(scene)) {
-               spec = scene.cast<const scene::SceneSpec&>();
-             } else {
-               throw py::type_error("tactus.World: scene must be a tactus.Scene or a scene name/path (str), got " +
-                                    std::string(py::str(py::type::of(scene).attr("__name__"))));
-             }
+             scene::SceneSpec spec = scene_of(scene, "tactus.World");
              if (sensor) spec = scene_with_sensor(std::move(spec), *sensor, "tactus.World");
              return std::make_shared<PyWorld>(spec, static_cast<std::uint64_t>(seed));
            }),
@@ -584,7 +584,7 @@ void bind_world(py::module_& m) {
   m.def(
       "_grasp",
       [](const std::string& object, double x_cm, double y_cm, double angle_deg, double force_n, double settle_s,
-         long long seed, std::optional<std::string> sensor) {
+         long long seed, std::optional<std::string> sensor, const py::object& scene) {
         tasks::GraspRequest req;
         req.object = scene::load_object(object);
         req.pose.x_cm = checked_number("tactus.grasp", "x_cm", x_cm, -30.0, 30.0);
@@ -593,7 +593,7 @@ void bind_world(py::module_& m) {
         req.grip_force_n = checked_number("tactus.grasp", "force_n", force_n, 0.5, 200.0);
         req.settle_s = checked_number("tactus.grasp", "settle_s", settle_s, 0.0, 10.0);
         checked_integer("tactus.grasp", "seed", seed, 0, std::numeric_limits<long long>::max());
-        scene::SceneSpec base = scene::load_scene("grasp");  // as perform_grasp(req, seed)
+        scene::SceneSpec base = scene_of(scene, "tactus.grasp");  // "grasp" by default, as the CLI
         if (sensor) base = scene_with_sensor(std::move(base), *sensor, "tactus.grasp");
         tasks::GraspSession session;
         {
@@ -614,7 +614,7 @@ void bind_world(py::module_& m) {
         return out;
       },
       py::arg("object"), py::arg("x_cm"), py::arg("y_cm"), py::arg("angle_deg"), py::arg("force_n") = 15.0,
-      py::arg("settle_s") = 0.5, py::arg("seed") = 0, py::arg("sensor") = py::none());
+      py::arg("settle_s") = 0.5, py::arg("seed") = 0, py::arg("sensor") = py::none(), py::arg("scene") = "grasp");
 }
 
 }  // namespace tactus::python

@@ -1,12 +1,13 @@
-"""The arm scenes in Python (docs/robots.md, docs/recordings.md): a World of an arm scene carries the
-gripper on the arm and reports its joints, and recordings hold the joint angles, named by the header
-and agreeing with the file's lines."""
+"""Robots in Python (docs/robots.md, docs/recordings.md): a World of an arm scene carries the gripper
+on the arm and reports its joints, recordings hold the joint angles, named by the header and
+agreeing with the file's lines, and tactus.grasp grips with a scene's own gripper as the CLI does."""
 import json
 
 import numpy as np
+import pytest
 
 import tactus
-from conftest import run_cli
+from conftest import cli_json, run_cli
 
 
 def test_arm_recording_carries_the_joint_angles_in_the_header_order(tmp_path):
@@ -47,3 +48,15 @@ def test_world_of_an_arm_scene_moves_the_hand_through_the_arm():
     assert world.joint_torques_nm.shape == (7,)
     floating = tactus.World("scrape", seed=0)
     assert floating.joint_q_rad is None and floating.joint_names is None and floating.joint_torques_nm is None
+
+
+def test_grasp_takes_the_scene_whose_gripper_grips():
+    narrow = tactus.grasp("hex_key", 0.0, -2.0, -90.0, force_n=10.0, scene="grasp-narrow")
+    assert narrow.frame.shape == (2, 20, 12)  # the narrow gripper's fine cells
+    assert narrow.contact_count > 0 and abs(narrow.true_pose[1] + 2.0) < 0.2
+    assert narrow.world.scene.name == "grasp-narrow"
+    cli = cli_json("grasp", "--scene", "grasp-narrow", "--object", "hex_key", "--x", 0, "--y", -2, "--angle", -90,
+                   "--force", 10)
+    np.testing.assert_array_equal(narrow.true_pose, [cli["true_pose"][k] for k in ("x_cm", "y_cm", "angle_deg")])
+    with pytest.raises(TypeError, match="tactus.grasp: scene must be"):
+        tactus.grasp("hex_key", 0.0, 0.0, 0.0, scene=42)
