@@ -21,6 +21,20 @@ int contact_points_between(world::World& world, const world::SimBody& a, const w
   return count;
 }
 
+int pad_contact_points(world::World& world, const world::SimBody& object) {
+  return contact_points_between(world, object, world.gripper().jaw(0)) +
+         contact_points_between(world, object, world.gripper().jaw(1));
+}
+
+GraspOutcome grasp_outcome(world::World& world, const world::SimBody& object) {
+  GraspOutcome outcome;
+  outcome.true_pose = world.in_hand_pose(object);
+  outcome.opening_m = world.gripper().opening_m();
+  outcome.grip_force_n = world.gripper().grip_force_n();
+  outcome.contact_count = pad_contact_points(world, object);
+  return outcome;
+}
+
 scene::SceneSpec grasp_scene(const scene::SceneSpec& base, const GraspRequest& request) {
   scene::SceneSpec spec = base;
   spec.objects.clear();
@@ -49,13 +63,7 @@ GraspSession perform_grasp(const scene::SceneSpec& base, const GraspRequest& req
   const long long frames = session.sensor->frame_count();
   while (session.sensor->frame_count() == frames) world.step();
   session.frame = session.sensor->latest();
-  world::SimBody& obj = *world.held_object();
-  GraspOutcome& outcome = session.outcome;
-  outcome.true_pose = world.in_hand_pose(obj);
-  outcome.opening_m = world.gripper().opening_m();
-  outcome.grip_force_n = world.gripper().grip_force_n();
-  outcome.contact_count = contact_points_between(world, obj, world.gripper().jaw(0)) +
-                          contact_points_between(world, obj, world.gripper().jaw(1));
+  session.outcome = grasp_outcome(world, *world.held_object());
   return session;
 }
 

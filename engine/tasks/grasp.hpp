@@ -47,5 +47,10 @@ GraspSession perform_grasp(const scene::SceneSpec& base, const GraspRequest& req
 
 // Contact points (penetrating or touching) between two bodies in the current step.
 int contact_points_between(world::World& world, const world::SimBody& a, const world::SimBody& b);
+// The object's contact points with both pads (jaws) together.
+int pad_contact_points(world::World& world, const world::SimBody& object);
+// What a grasp reports of the world as it is now: the held object's in-hand pose, the opening,
+// the grip force and the object's contact points with both pads.
+GraspOutcome grasp_outcome(world::World& world, const world::SimBody& object);
 
 }  // namespace tactus::tasks

@@ -97,12 +97,7 @@ GraspSession grasp_recording_phases(const scene::SceneSpec& base, const GraspReq
   run(request.settle_s, io::FramePhase::kSettling);
   next_frame(session);
   session.frame = session.sensor->latest();
-  GraspOutcome& outcome = session.outcome;
-  outcome.true_pose = world.in_hand_pose(obj);
-  outcome.opening_m = world.gripper().opening_m();
-  outcome.grip_force_n = world.gripper().grip_force_n();
-  outcome.contact_count = contact_points_between(world, obj, world.gripper().jaw(0)) +
-                          contact_points_between(world, obj, world.gripper().jaw(1));
+  session.outcome = grasp_outcome(world, obj);
   return session;
 }
 

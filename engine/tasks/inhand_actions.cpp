@@ -252,8 +252,7 @@ ActionSummary record_inhand_action(const scene::SceneSpec& base, const scene::Ob
   const Eigen::Vector2d g1 = grip_point_in_hand(summary.last_pose, gp);
   summary.travel_cm = 100.0 * (g1 - g0).dot(d);
   summary.turn_deg = rad_to_deg(wrap_angle(deg_to_rad(summary.last_pose.angle_deg - summary.first_pose.angle_deg)));
-  const int contacts = contact_points_between(world, tool, world.gripper().jaw(0)) +
-                       contact_points_between(world, tool, world.gripper().jaw(1));
+  const int contacts = pad_contact_points(world, tool);
   if (contacts == 0) {
     throw InputError("in-hand action " + action_name(params.action) + ": the " + object.name +
                      " left the grip (no contact with the pads at the end)");
