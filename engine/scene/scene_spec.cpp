@@ -173,17 +173,8 @@ void read_tactile(const TomlTable& t, sensors::TactileSensorParams& p) {
   p.border_cells = static_cast<int>(t.integer_or("border_cells", p.border_cells, 0, 4));
   p.column_scan = t.boolean_or("column_scan", p.column_scan);
   auto& e = p.electronics;
-  e.noise_counts = t.number_or("noise_counts", e.noise_counts, 0.0, 100.0);
   e.crosstalk = t.number_or("crosstalk", e.crosstalk, 0.0, 1.0);
-  e.threshold_kpa = t.number_or("threshold_kpa", e.threshold_kpa, 0.0, 1000.0);
-  e.saturation_kpa = t.number_or("saturation_kpa", e.saturation_kpa, 0.1, 1e5);
-  if (e.threshold_kpa >= e.saturation_kpa) t.fail("threshold_kpa", "must be below saturation_kpa");
-  e.vcc_v = t.number_or("vcc_v", e.vcc_v, 0.1, 50.0);
-  e.pulldown_ohm = t.number_or("pulldown_ohm", e.pulldown_ohm, 1.0, 1e8);
-  e.adc_bits = static_cast<int>(t.integer_or("adc_bits", e.adc_bits, 4, 24));
-  e.a = t.number_or("law_a", e.a, 1e-9, 1e12);
-  e.b = t.number_or("law_b", e.b, 1e-3, 10.0);
-  e.c_kpa = t.number_or("law_c_kpa", e.c_kpa, -1000.0, 1000.0);
+  sensors::read_piezo_chain(t, e);
   p.accel_range_g = t.number_or("accel_range_g", p.accel_range_g, 2.0, 8.0);
   if (p.accel_range_g != 2.0 && p.accel_range_g != 4.0 && p.accel_range_g != 8.0) t.fail("accel_range_g", "must be 2, 4 or 8");
   p.accel_noise_g = t.number_or("accel_noise_g", p.accel_noise_g, 0.0, 1.0);

@@ -66,16 +66,7 @@ void read_readout(const TomlTable& t, TactileSensorParams& p) {
     t.allow_only({"kind", "vcc_v", "pulldown_ohm", "adc_bits", "law_a", "law_b", "law_c_kpa", "threshold_kpa",
                   "saturation_kpa", "noise_counts", "crosstalk", "taxel_gain", "taxel_offset_counts"});
     p.readout = ReadoutKind::kPiezo;
-    e.vcc_v = t.number_or("vcc_v", e.vcc_v, 0.1, 50.0);
-    e.pulldown_ohm = t.number_or("pulldown_ohm", e.pulldown_ohm, 1.0, 1e8);
-    e.adc_bits = static_cast<int>(t.integer_or("adc_bits", e.adc_bits, 4, 24));
-    e.a = t.number_or("law_a", e.a, 1e-9, 1e12);
-    e.b = t.number_or("law_b", e.b, 1e-3, 10.0);
-    e.c_kpa = t.number_or("law_c_kpa", e.c_kpa, -1000.0, 1000.0);
-    e.threshold_kpa = t.number_or("threshold_kpa", e.threshold_kpa, 0.0, 1000.0);
-    e.saturation_kpa = t.number_or("saturation_kpa", e.saturation_kpa, 0.1, 1e5);
-    if (e.threshold_kpa >= e.saturation_kpa) t.fail("threshold_kpa", "must be below saturation_kpa");
-    e.noise_counts = t.number_or("noise_counts", e.noise_counts, 0.0, 100.0);
+    read_piezo_chain(t, e);
   } else {
     t.allow_only({"kind", "gain_counts_per_n", "offset_counts", "adc_bits", "noise_counts", "crosstalk", "taxel_gain",
                   "taxel_offset_counts"});
@@ -118,6 +109,19 @@ std::string quoted(const std::string& s) {
 }
 
 }  // namespace
+
+void read_piezo_chain(const TomlTable& t, PiezoParams& e) {
+  e.vcc_v = t.number_or("vcc_v", e.vcc_v, 0.1, 50.0);
+  e.pulldown_ohm = t.number_or("pulldown_ohm", e.pulldown_ohm, 1.0, 1e8);
+  e.adc_bits = static_cast<int>(t.integer_or("adc_bits", e.adc_bits, 4, 24));
+  e.a = t.number_or("law_a", e.a, 1e-9, 1e12);
+  e.b = t.number_or("law_b", e.b, 1e-3, 10.0);
+  e.c_kpa = t.number_or("law_c_kpa", e.c_kpa, -1000.0, 1000.0);
+  e.threshold_kpa = t.number_or("threshold_kpa", e.threshold_kpa, 0.0, 1000.0);
+  e.saturation_kpa = t.number_or("saturation_kpa", e.saturation_kpa, 0.1, 1e5);
+  if (e.threshold_kpa >= e.saturation_kpa) t.fail("threshold_kpa", "must be below saturation_kpa");
+  e.noise_counts = t.number_or("noise_counts", e.noise_counts, 0.0, 100.0);
+}
 
 SensorFile parse_sensor_file(const std::string& text, const std::string& file) {
   scene::TomlDocument doc(text, file);

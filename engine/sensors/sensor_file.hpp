@@ -11,6 +11,10 @@
 
 #include "engine/sensors/tactile_params.hpp"
 
+namespace tactus::scene {
+class TomlTable;
+}
+
 namespace tactus::sensors {
 
 struct SensorFile {
@@ -23,6 +27,10 @@ struct SensorFile {
 
 // Throws InputError naming the file, line and field (unknown keys are errors).
 SensorFile parse_sensor_file(const std::string& text, const std::string& file);
+// The piezo-resistive read-out chain's keys of a table (divider, ADC, material law, threshold and
+// saturation, noise), as a sensor file's [readout] and a scene's [tactile] both spell them; absent
+// keys keep `e`'s values.
+void read_piezo_chain(const scene::TomlTable& t, PiezoParams& e);
 SensorFile load_sensor_file(const std::filesystem::path& path);
 // NAME from assets/sensors, or a path to a .toml file.
 SensorFile load_sensor(const std::string& name_or_path);
