@@ -141,14 +141,40 @@ int reflect(int i, int lo, int hi) {
 
 void PressureModel::spread_field(PadState& st) {
   // Separable Gaussian over the foam's samples, reflected at its edges: rows into scratch, then
-  // columns into spread. Samples off the foam stay zero.
+  // columns into spread. Samples off the foam stay zero. A pressed patch covers a few of the
+  // pad's samples, so sums that can only meet zeros are skipped (they would be exactly zero).
   st.scratch.setZero();
   st.spread.setZero();
   if (st.foam_i0 > st.foam_i1 || st.foam_j0 > st.foam_j1) return;
   const int rx = static_cast<int>(st.kernel_x.size() / 2);
   const int ry = static_cast<int>(st.kernel_y.size() / 2);
+  st.row_loaded.assign(static_cast<std::size_t>(st.ny), 0);
+  st.col_loaded.assign(static_cast<std::size_t>(st.nx), 0);
+  bool any = false;
   for (int j = st.foam_j0; j <= st.foam_j1; ++j) {
     for (int i = st.foam_i0; i <= st.foam_i1; ++i) {
+      if (st.penetration(j, i) != 0.0) {
+        st.row_loaded[static_cast<std::size_t>(j)] = 1;
+        st.col_loaded[static_cast<std::size_t>(i)] = 1;
+        any = true;
+      }
+    }
+  }
+  if (!any) return;
+  const auto reached = [](const std::vector<char>& loaded, int lo, int hi, int r, std::vector<char>& out) {
+    out.assign(loaded.size(), 0);
+    for (int i = lo; i <= hi; ++i) {
+      for (int k = -r; k <= r && out[static_cast<std::size_t>(i)] == 0; ++k) {
+        out[static_cast<std::size_t>(i)] = loaded[static_cast<std::size_t>(reflect(i + k, lo, hi))];
+      }
+    }
+  };
+  reached(st.col_loaded, st.foam_i0, st.foam_i1, rx, st.col_reached);
+  reached(st.row_loaded, st.foam_j0, st.foam_j1, ry, st.row_reached);
+  for (int j = st.foam_j0; j <= st.foam_j1; ++j) {
+    if (st.row_loaded[static_cast<std::size_t>(j)] == 0) continue;
+    for (int i = st.foam_i0; i <= st.foam_i1; ++i) {
+      if (st.col_reached[static_cast<std::size_t>(i)] == 0) continue;
       double acc = 0;
       for (int k = -rx; k <= rx; ++k) {
         acc += st.kernel_x[static_cast<std::size_t>(k + rx)] * st.penetration(j, reflect(i + k, st.foam_i0, st.foam_i1));
@@ -157,7 +183,9 @@ void PressureModel::spread_field(PadState& st) {
     }
   }
   for (int j = st.foam_j0; j <= st.foam_j1; ++j) {
+    if (st.row_reached[static_cast<std::size_t>(j)] == 0) continue;
     for (int i = st.foam_i0; i <= st.foam_i1; ++i) {
+      if (st.col_reached[static_cast<std::size_t>(i)] == 0) continue;
       double acc = 0;
       for (int k = -ry; k <= ry; ++k) {
         acc += st.kernel_y[static_cast<std::size_t>(k + ry)] * st.scratch(reflect(j + k, st.foam_j0, st.foam_j1), i);

@@ -54,6 +54,8 @@ class PressureModel {
     Eigen::MatrixXd penetration;      // ny x nx
     Eigen::MatrixXd spread;           // ny x nx
     Eigen::MatrixXd scratch;          // ny x nx
+    std::vector<char> row_loaded, col_loaded;  // penetration has a non-zero sample in this row / column
+    std::vector<char> row_reached, col_reached;  // within the kernel's reach of a loaded one
     std::vector<double> kernel_x, kernel_y;
     std::vector<int> block_i, block_j;  // explicit taxel centres: first sample of each taxel's s x s block
     Eigen::Vector2d friction_n = Eigen::Vector2d::Zero();
