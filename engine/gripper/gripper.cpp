@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "algorithms/common/angles.hpp"
+#include "engine/gripper/pad_torsion.hpp"
 #include "engine/world/bullet_util.hpp"
 
 namespace tactus::world {
@@ -14,14 +15,17 @@ namespace tactus::world {
 namespace {
 
 // Torsional friction of the pads: a pinched tool resists turning about the contact normal (the
-// closing axis) like a pressed foam patch of about 1 cm radius, torque <= 0.01 m x friction x
-// normal force per contact point. Without it Bullet's few contact points of a round handle (the
-// screwdriver's cone) carry no torque about the normal once they bunch together: in the soak test
-// the screwdriver, held by its handle, swung 84 degrees about the closing axis within 0.5 s during
-// a slow drag with nothing touching it (t = 1195.5 s, grasp scene). Bullet applies spinning
-// friction only where the rolling friction is non-zero, hence the tiny rolling friction (0.1 mm).
-constexpr double kPadSpinningFrictionM = 0.01;
-constexpr double kPadRollingFrictionM = 1e-4;
+// closing axis) like a pressed foam patch of about 1 cm radius, torque <= 0.01 m x the tool's
+// friction x the pad's normal force (PadTorsion). Without it Bullet's few contact points of a round
+// handle (the screwdriver's cone) carry no torque about the normal once they bunch together: in the
+// soak test the screwdriver, held by its handle, swung 84 degrees about the closing axis within
+// 0.5 s during a slow drag with nothing touching it (t = 1195.5 s, grasp scene).
+constexpr double kPadTorsionRadiusM = 0.01;
+// Rolling resistance of the pressed foam, torque <= 1 mm x the tool's friction x the normal force
+// (PadTorsion's two tangent rows): with 0.1 mm the hammer, gripped mid-handle, rolled about its
+// handle until its head swung 57 degrees about the closing axis within a minute; with 1 mm it
+// turns 0.6 degrees. A foam 5 mm thick pressed by a handle is that lossy.
+constexpr double kPadRollingLeverM = 1e-3;
 
 scene::ObjectPart box_part(const Eigen::Vector3d& size, const Eigen::Vector3d& center, double mass,
                            const Eigen::Vector3f& color) {
@@ -123,8 +127,6 @@ Gripper::Gripper(btDiscreteDynamicsWorld& dynamics, std::vector<std::unique_ptr<
   }
   for (SimBody* j : jaws_) {
     j->body->setContactStiffnessAndDamping(params_.foam_stiffness_n_per_m, params_.foam_damping_ns_per_m);
-    j->body->setSpinningFriction(kPadSpinningFrictionM);
-    j->body->setRollingFriction(kPadRollingFrictionM);
   }
 
   const double reach = params_.foam_thickness_m;  // pads pressed together compress both foams
@@ -150,6 +152,44 @@ Gripper::Gripper(btDiscreteDynamicsWorld& dynamics, std::vector<std::unique_ptr<
 
 Gripper::~Gripper() {
   for (auto& s : slides_) dynamics_.removeConstraint(s.get());
+  for (auto& t : torsion_) dynamics_.removeConstraint(t.constraint.get());
+}
+
+PadTorsion& Gripper::pad_torsion(int jaw, btRigidBody& object) {
+  for (auto& t : torsion_) {
+    if (t.jaw == jaw && t.object == &object) return *t.constraint;
+  }
+  auto c = std::make_unique<PadTorsion>(*jaws_[jaw]->body, object);
+  dynamics_.addConstraint(c.get(), false);  // the pair must keep colliding
+  torsion_.push_back({jaw, &object, std::move(c)});
+  return *torsion_.back().constraint;
+}
+
+void Gripper::update_pad_torsion() {
+  for (auto& t : torsion_) t.constraint->set_limit(btVector3(0, 0, 1), 0, 0);
+  btDispatcher& dispatcher = *dynamics_.getDispatcher();
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold& manifold = *dispatcher.getManifoldByIndexInternal(m);
+    if (manifold.getNumContacts() == 0) continue;
+    for (int jaw = 0; jaw < 2; ++jaw) {
+      const btCollisionObject* jaw_body = jaws_[jaw]->body.get();
+      const btCollisionObject* other = manifold.getBody0() == jaw_body   ? manifold.getBody1()
+                                       : manifold.getBody1() == jaw_body ? manifold.getBody0()
+                                                                         : nullptr;
+      if (other == nullptr) continue;
+      auto* body = const_cast<btRigidBody*>(btRigidBody::upcast(other));
+      const auto* sim = body != nullptr ? static_cast<const SimBody*>(body->getUserPointer()) : nullptr;
+      if (sim == nullptr || sim->kind != BodyKind::kObject) continue;
+      // The last step's normal impulses: the grip is quasi-static, and Bullet keeps them for warm starting.
+      double normal_impulse = 0.0;
+      for (int k = 0; k < manifold.getNumContacts(); ++k) normal_impulse += manifold.getContactPoint(k).m_appliedImpulse;
+      PadTorsion& row = pad_torsion(jaw, *body);
+      // Compound pairs bring several manifolds: their limits add up.
+      row.set_limit(to_bt(pad_inward_normal(jaw)),
+                    row.max_torque_impulse() + kPadTorsionRadiusM * other->getFriction() * normal_impulse,
+                    row.max_rolling_impulse() + kPadRollingLeverM * other->getFriction() * normal_impulse);
+    }
+  }
 }
 
 void Gripper::open(double opening_m) {
@@ -195,6 +235,7 @@ Eigen::Vector3d Gripper::pad_inward_normal(int pad) const {
 }
 
 void Gripper::pre_step(double /*dt*/) {
+  update_pad_torsion();
   const Eigen::Isometry3d hand = hand_pose();
   const Eigen::Vector3d p_hand = hand.translation();
   const Eigen::Vector3d p_palm = palm_->com_pose().translation();

@@ -14,6 +14,7 @@
 
 class btDiscreteDynamicsWorld;
 class btGeneric6DofSpring2Constraint;
+namespace tactus::world { class PadTorsion; }
 
 namespace tactus::world {
 
@@ -89,6 +90,10 @@ class Gripper {
   void post_step(double dt, const Eigen::Vector3d& gravity);
 
  private:
+  // Sets each pad's torsional friction row from the contacts Bullet found in the last step.
+  void update_pad_torsion();
+  PadTorsion& pad_torsion(int jaw, btRigidBody& object);
+
   GripperParams params_;
   btDiscreteDynamicsWorld& dynamics_;
   SimBody* palm_ = nullptr;
@@ -103,6 +108,12 @@ class Gripper {
   double open_target_m_;
   std::array<Eigen::Vector3d, 2> last_velocity_;
   std::array<Eigen::Vector3d, 2> specific_force_;
+  struct TorsionRow {
+    int jaw;
+    const btRigidBody* object;
+    std::unique_ptr<PadTorsion> constraint;
+  };
+  std::vector<TorsionRow> torsion_;  // one per jaw and object it has touched, in order of first touch
 };
 
 }  // namespace tactus::world

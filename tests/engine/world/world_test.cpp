@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "engine/scene/scene_spec.hpp"
 #include "engine/tasks/grasp.hpp"
@@ -46,6 +47,15 @@ TEST(World, DifferentSeedMovesTheJitteredObject) {
 
 class HoldTool : public ::testing::TestWithParam<std::string> {};
 
+// The held tool's pose in the hand frame.
+Eigen::Isometry3d in_hand(const world::World& w) { return w.gripper().hand_pose().inverse() * w.held_object()->frame_pose(); }
+
+double turn_deg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() * 180.0 / M_PI;
+}
+
+// Each tool gripped from the table at its default grip point (grasp scene, 15 N) and held still.
+// The tools the shipped scenes hold move far less (HoldSceneTool); README, Physics, has the figures.
 TEST_P(HoldTool, SlipsLessThanTwoMillimetresInTenSeconds) {
   tasks::GraspRequest req;
   req.object = scene::load_object(GetParam());
@@ -53,12 +63,59 @@ TEST_P(HoldTool, SlipsLessThanTwoMillimetresInTenSeconds) {
   req.pose = {-100.0 * req.object.grasp.grip_point_m.x(), -100.0 * req.object.grasp.grip_point_m.y(), 0.0};
   auto s = tasks::perform_grasp(req, 0);
   world::World& w = *s.world;
-  auto rel = [&] { return Eigen::Vector3d((w.gripper().hand_pose().inverse() * w.held_object()->frame_pose()).translation()); };
-  const Eigen::Vector3d before = rel();
+  const Eigen::Isometry3d before = in_hand(w);
   w.step_seconds(10.0);
-  const Eigen::Vector3d after = rel();
-  EXPECT_LT((after - before).norm(), 0.002) << GetParam() << " slipped " << 1000 * (after - before).norm() << " mm";
+  const Eigen::Isometry3d after = in_hand(w);
+  const double moved_m = (after.translation() - before.translation()).norm();
+  std::printf("%s: moved %.3f mm, turned %.3f deg in 10 s\n", GetParam().c_str(), 1000 * moved_m, turn_deg(before, after));
+  EXPECT_LT(moved_m, 0.002) << GetParam() << " slipped " << 1000 * moved_m << " mm";
+  if (GetParam() != "probe") EXPECT_LT(turn_deg(before, after), 2.0) << GetParam();  // a ball's turning shows nowhere
   EXPECT_GT(s.outcome.contact_count, 0);
+}
+
+// The same for the tools the shipped scenes start with in the hand.
+class HoldSceneTool : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(HoldSceneTool, HeldStillMovesLessThanATenthOfAMillimetrePerMinute) {
+  world::World w(scene::load_scene(GetParam()), 0);
+  ASSERT_NE(w.held_object(), nullptr);
+  w.step_seconds(1.0);
+  const Eigen::Isometry3d before = in_hand(w);
+  w.step_seconds(60.0);
+  const Eigen::Isometry3d after = in_hand(w);
+  const double moved_m = (after.translation() - before.translation()).norm();
+  EXPECT_LT(moved_m, 1e-4) << GetParam() << ": " << w.held_object()->name << " moved " << 1000 * moved_m << " mm in a minute";
+  EXPECT_LT(turn_deg(before, after), 0.5) << GetParam();
+}
+
+// Issue 19: less than 0.1 mm per minute (Bullet's per-point rolling friction made the spatula creep
+// 4 mm per minute). scrape-elevated and scrape-ramp hold the spatula as scrape does.
+INSTANTIATE_TEST_SUITE_P(Scenes, HoldSceneTool, ::testing::Values("grasp", "grasp-narrow", "scrape"));
+
+// A round handle held off its centre of mass does not turn about the closing axis while the hand
+// is dragged slowly back and forth: the pads' torsional friction (PadTorsion) carries the torque
+// that the few contact points of a cone bunched together cannot.
+TEST(HoldTool, RoundHandleDoesNotTurnInTheGripDuringASlowDrag) {
+  tasks::GraspRequest req;
+  req.object = scene::load_object("screwdriver");
+  req.pose = {6.9, 0.0, -7.0};  // the soak test's grasp that once swung 84 degrees
+  auto s = tasks::perform_grasp(req, 0);
+  world::World& w = *s.world;
+  w.step_seconds(0.5);
+  const Eigen::Isometry3d before = in_hand(w);
+  const Eigen::Isometry3d start = w.gripper().target();
+  double max_turn_deg = 0.0;
+  for (int k = 0; k < 4000; ++k) {  // 4 s: 5 cm sideways and back, at most 8 cm/s, turning 20 degrees
+    const double phase = 2.0 * M_PI * k / 4000.0;
+    Eigen::Isometry3d t = start;
+    t.translation() += Eigen::Vector3d(0.05 * 0.5 * (1.0 - std::cos(phase)), 0.0, 0.0);
+    t.linear() = Eigen::AngleAxisd(0.35 * std::sin(phase), Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.linear();
+    w.gripper().set_target(t);
+    w.step();
+    max_turn_deg = std::max(max_turn_deg, turn_deg(before, in_hand(w)));
+  }
+  EXPECT_LT(max_turn_deg, 2.0);
+  EXPECT_LT((in_hand(w).translation() - before.translation()).norm(), 0.001);
 }
 
 INSTANTIATE_TEST_SUITE_P(Tools, HoldTool, ::testing::Values("hammer", "screwdriver", "tape", "saw", "spatula", "probe"));
