@@ -21,11 +21,12 @@ namespace {
 // soak test the screwdriver, held by its handle, swung 84 degrees about the closing axis within
 // 0.5 s during a slow drag with nothing touching it (t = 1195.5 s, grasp scene).
 constexpr double kPadTorsionRadiusM = 0.01;
-// Rolling resistance of the pressed foam, torque <= 1 mm x the tool's friction x the normal force
-// (PadTorsion's two tangent rows): with 0.1 mm the hammer, gripped mid-handle, rolled about its
-// handle until its head swung 57 degrees about the closing axis within a minute; with 1 mm it
-// turns 0.6 degrees. A foam 5 mm thick pressed by a handle is that lossy.
-constexpr double kPadRollingLeverM = 1e-3;
+// Rolling resistance of the pressed foam, torque <= 0.5 mm x the tool's friction x the normal
+// force (PadTorsion's two tangent rows). With Bullet's 0.1 mm the hammer, gripped mid-handle,
+// rolled about its handle until its head swung 57 degrees about the closing axis within a
+// minute; 1 mm held it but also kept a tool tilted as the closing jaws had left it (the pressure
+// images of a screwdriver held up and held down then differed ten times more).
+constexpr double kPadRollingLeverM = 5e-4;
 
 scene::ObjectPart box_part(const Eigen::Vector3d& size, const Eigen::Vector3d& center, double mass,
                            const Eigen::Vector3f& color) {

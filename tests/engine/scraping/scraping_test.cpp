@@ -182,7 +182,8 @@ TEST_F(Scraping, ASetInWhichEveryEpisodeLosesTheToolIsAnInputErrorSayingWhatToCh
     ADD_FAILURE() << "learning with every episode failing gave a result";
   } catch (const InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("run 1, set 0"), std::string::npos) << m;
+    // Which set loses every episode first depends on the exploration's draws; the message names it.
+    EXPECT_NE(m.find("run 1, set "), std::string::npos) << m;
     EXPECT_NE(m.find("every episode of the set failed"), std::string::npos) << m;
     EXPECT_NE(m.find("sigma 100"), std::string::npos) << m;
     EXPECT_NE(m.find("--sigma"), std::string::npos) << m;

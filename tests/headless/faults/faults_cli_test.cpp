@@ -290,6 +290,8 @@ void expect_no_result_named(const fs::path& dir, const std::string& failing) {
   }
 }
 
+// The learn cases run learn_args' seed: with that seed no set of the small skill loses the tool in
+// every episode (some seeds do, and learn then ends with exit 2 before it writes anything).
 TEST_F(Faults, EveryKindOfResultWhoseWriteFailsEndsWithExit2NamingTheFile) {
   const std::string skill = Faults::skill().string(), demos = Faults::demos().string();
   const std::vector<WriteFailure> cases = {
@@ -300,11 +302,11 @@ TEST_F(Faults, EveryKindOfResultWhoseWriteFailsEndsWithExit2NamingTheFile) {
       {"figure (skill build)", {"skill", "build", "--demos", demos, "--out", "{S}/skill.json", "--kernels", "10"}, "skill_fig3_2.png"},
       {"model (localize fit)", {"localize", "fit", "--data", "{S}/../grasps_for_fit.jsonl", "--method", "voting", "--out", "{S}/voting.json"},
        "voting.json"},
-      {"report (learn)", {"learn", "--skill", skill, "--scene", "scrape-ramp", "--updates", "1", "--episodes", "2", "--runs", "1", "--out", "{S}"},
+      {"report (learn)", {"learn", "--skill", skill, "--scene", "scrape-ramp", "--updates", "1", "--episodes", "2", "--runs", "1", "--seed", "7", "--out", "{S}"},
        "learning_scrape-ramp.json"},
-      {"figure (learn)", {"learn", "--skill", skill, "--scene", "scrape-ramp", "--updates", "1", "--episodes", "2", "--runs", "1", "--out", "{S}"},
+      {"figure (learn)", {"learn", "--skill", skill, "--scene", "scrape-ramp", "--updates", "1", "--episodes", "2", "--runs", "1", "--seed", "7", "--out", "{S}"},
        "fig4_4.png"},
-      {"checkpoint (learn)", {"learn", "--skill", skill, "--scene", "scrape-ramp", "--updates", "1", "--episodes", "2", "--runs", "1", "--out", "{S}"},
+      {"checkpoint (learn)", {"learn", "--skill", skill, "--scene", "scrape-ramp", "--updates", "1", "--episodes", "2", "--runs", "1", "--seed", "7", "--out", "{S}"},
        "learn.checkpoint.json"},
   };
   ASSERT_EQ(run({"localize", "synth", "--tool", "handle", "--count", "12", "--out", (scratch() / "grasps_for_fit.jsonl").string()}).status, 0);
