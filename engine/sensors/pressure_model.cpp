@@ -176,8 +176,12 @@ void PressureModel::spread_field(PadState& st) {
     for (int i = st.foam_i0; i <= st.foam_i1; ++i) {
       if (st.col_reached[static_cast<std::size_t>(i)] == 0) continue;
       double acc = 0;
-      for (int k = -rx; k <= rx; ++k) {
-        acc += st.kernel_x[static_cast<std::size_t>(k + rx)] * st.penetration(j, reflect(i + k, st.foam_i0, st.foam_i1));
+      if (i - rx >= st.foam_i0 && i + rx <= st.foam_i1) {  // no reflection: the same sum without index folding
+        for (int k = -rx; k <= rx; ++k) acc += st.kernel_x[static_cast<std::size_t>(k + rx)] * st.penetration(j, i + k);
+      } else {
+        for (int k = -rx; k <= rx; ++k) {
+          acc += st.kernel_x[static_cast<std::size_t>(k + rx)] * st.penetration(j, reflect(i + k, st.foam_i0, st.foam_i1));
+        }
       }
       st.scratch(j, i) = acc;
     }
@@ -187,8 +191,12 @@ void PressureModel::spread_field(PadState& st) {
     for (int i = st.foam_i0; i <= st.foam_i1; ++i) {
       if (st.col_reached[static_cast<std::size_t>(i)] == 0) continue;
       double acc = 0;
-      for (int k = -ry; k <= ry; ++k) {
-        acc += st.kernel_y[static_cast<std::size_t>(k + ry)] * st.scratch(reflect(j + k, st.foam_j0, st.foam_j1), i);
+      if (j - ry >= st.foam_j0 && j + ry <= st.foam_j1) {
+        for (int k = -ry; k <= ry; ++k) acc += st.kernel_y[static_cast<std::size_t>(k + ry)] * st.scratch(j + k, i);
+      } else {
+        for (int k = -ry; k <= ry; ++k) {
+          acc += st.kernel_y[static_cast<std::size_t>(k + ry)] * st.scratch(reflect(j + k, st.foam_j0, st.foam_j1), i);
+        }
       }
       st.spread(j, i) = acc;
     }
