@@ -46,6 +46,7 @@ CTEST_TIMEOUT=${CTEST_TIMEOUT:-900}
 # which is what made the others too slow to keep before.
 ASAN_EXCLUDE=(
   'SensorCli.FitOfASynthesisedLogRecoversTheKnownSensor'  # 300 s under ASan: algorithms_sensor_fit's fits (SensorFit.*)
+  'HoldSceneTool'  # 61 simulated s per scene: PadTorsion.*, HoldTool.* (the same grip, 10 s) run under ASan
 )
 ASAN_GTEST_EXCLUDE=(
   'Scraping.LearningBeatsZeroFeedbackOnTheElevatedTable'  # learning: ThreadedLearning.*, ScrapingCli
