@@ -17,6 +17,11 @@ find_program(CCACHE_PROGRAM ccache)
 # Bullet, GoogleTest, ImGui, pybind11): parsing them was 2 to 7 s of CPU in every file that
 # includes them (docs/hardening.md, "Build and suite time").
 option(TACTUS_PCH "Precompile the heavy third-party headers" ON)
+# Unity builds: the files of a target compiled TACTUS_UNITY_BATCH at a time as one translation unit,
+# so the templates they share (Eigen, json, GoogleTest, pybind11) are instantiated and optimized once
+# per batch instead of once per file. Off in sanitizer and fuzz builds.
+option(TACTUS_UNITY "Compile each target's sources in batches (CMAKE_UNITY_BUILD)" ON)
+set(TACTUS_UNITY_BATCH 16 CACHE STRING "Source files per unity batch")
 if(CCACHE_PROGRAM)
   # ccache caches files built with a precompiled header only with this sloppiness.
   set(tactus_launcher ${CMAKE_COMMAND} -E env
@@ -78,8 +83,46 @@ endif()
 # Not in sanitizer or fuzz builds: clang refuses a precompiled header built at another -O level
 # (TACTUS_SANITIZE_O0_REGEX), and there code generation, not parsing, is the cost (docs/hardening.md).
 set(TACTUS_USE_PCH ${TACTUS_PCH})
+set(TACTUS_USE_UNITY ${TACTUS_UNITY})
 if(NOT TACTUS_SANITIZE STREQUAL "" OR TACTUS_BUILD_FUZZ)
   set(TACTUS_USE_PCH OFF)
+  set(TACTUS_USE_UNITY OFF)
+endif()
+if(TACTUS_USE_UNITY)
+  # Every target defined below compiles its sources in batches (docs/hardening.md, "Build and
+  # suite time"); a file that cannot share a batch gets SKIP_UNITY_BUILD_INCLUSION.
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${TACTUS_UNITY_BATCH})
+  # Files with a file-local name that another file of their target defines too (compiled alone).
+  set_source_files_properties(
+    engine/tasks/localization_reproduction.cpp  # kCmPerM
+    headless/cmd_reps.cpp                       # list_json
+    app/sim_session.cpp                         # steady_seconds
+    tests/algorithms/localization/voting_test.cpp   # stub_tool (reachable_angles_test.cpp)
+    tests/engine/crash_safety/recording_end_test.cpp   # fresh_dir (atomic_save_test.cpp)
+    tests/engine/crash_safety/recording_kill_test.cpp  # fresh_dir
+    tests/engine/robot/robot_model_test.cpp     # kRobots, kPi (parallel_gripper_test.cpp, arm_sim_test.cpp)
+    tests/engine/tactile_csv/tactile_csv_test.cpp   # message_of (tactile_csv_shear_test.cpp)
+    tests/headless/scraping/scraping_cli_test.cpp   # scratch, run (learn_determinism_test.cpp)
+    PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # A batch is one main file, so GCC takes a type of one file's anonymous namespace used in a
+    # class of another as a header's and warns.
+    add_compile_options(-Wno-subobject-linkage)
+  endif()
+endif()
+# mold links the ~60 programs of the release build in a fraction of GNU ld's time. Not in sanitizer
+# or fuzz builds (their links are a small part of those builds, and they stay as CI knows them).
+option(TACTUS_MOLD "Link with mold (Debian's mold package) when it is installed" ON)
+if(TACTUS_MOLD AND TACTUS_SANITIZE STREQUAL "" AND NOT TACTUS_BUILD_FUZZ)
+  find_program(TACTUS_MOLD_PROGRAM ld.mold)
+  if(TACTUS_MOLD_PROGRAM)
+    include(CheckLinkerFlag)
+    check_linker_flag(CXX -fuse-ld=mold TACTUS_LINKER_MOLD_WORKS)
+    if(TACTUS_LINKER_MOLD_WORKS)
+      add_link_options(-fuse-ld=mold)
+    endif()
+  endif()
 endif()
 find_package(PkgConfig REQUIRED)
 # Double precision Bullet: millimetre foam penetrations and 1 kHz steps over long runs keep more

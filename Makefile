@@ -9,6 +9,10 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 SANITIZE ?= all
+# Ninja (scripts/setup.sh installs it) when a build directory is first configured: it compiles a
+# test program's files while the libraries they link are still being built, and its .ninja_log
+# has every step's time. An existing build directory keeps the generator it was made with.
+CMAKE_GENERATOR ?= $(if $(shell command -v ninja 2>/dev/null),Ninja,Unix Makefiles)
 FUZZ_SECONDS ?= 60
 
 .PHONY: run test test-sanitize fuzz setup configure build bench clean
@@ -16,8 +20,8 @@ FUZZ_SECONDS ?= 60
 setup:
 	@./scripts/setup.sh
 
-$(BUILD_DIR)/CMakeCache.txt:
-	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPython_EXECUTABLE=$(CURDIR)/.venv/bin/python $(CMAKE_FLAGS)
+$(BUILD_DIR)/CMakeCache.txt: | setup
+	cmake -S . -B $(BUILD_DIR) -G "$(CMAKE_GENERATOR)" -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPython_EXECUTABLE=$(CURDIR)/.venv/bin/python $(CMAKE_FLAGS)
 
 configure: setup $(BUILD_DIR)/CMakeCache.txt
 

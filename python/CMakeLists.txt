@@ -26,6 +26,10 @@ file(GLOB TACTUS_PY_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*
 # No link-time optimization: the module links the big static libraries, and LTO would redo their work.
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(_core ${TACTUS_PY_BINDINGS})
+if(TACTUS_USE_UNITY)
+  # to_python is file-local in bind_localization.cpp and bind_tasks.cpp alike.
+  set_source_files_properties(src/bind_tasks.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 target_include_directories(_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 tactus_pch(_core ${TACTUS_PCH_ENGINE} pybind11/pybind11.h pybind11/stl.h pybind11/numpy.h pybind11/eigen.h)
 target_link_libraries(_core PRIVATE tactus_engine tactus_warnings)

@@ -5,6 +5,8 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config ccache git
+  # Ninja (the Makefile's generator) and mold (the release build's linker; CMake TACTUS_MOLD).
+  ninja-build mold
   libbullet-dev libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libimgui-dev libstb-dev libglfw3-dev libgl-dev libopengl-dev libegl-dev
