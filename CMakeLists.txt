@@ -99,6 +99,7 @@ if(TACTUS_USE_UNITY)
     headless/cmd_reps.cpp                       # list_json
     app/sim_session.cpp                         # steady_seconds
     tests/algorithms/localization/voting_test.cpp   # stub_tool (reachable_angles_test.cpp)
+    tests/algorithms/tactile/realtime_allocation_test.cpp  # replaces the global operator new/delete
     tests/engine/crash_safety/recording_end_test.cpp   # fresh_dir (atomic_save_test.cpp)
     tests/engine/crash_safety/recording_kill_test.cpp  # fresh_dir
     tests/engine/robot/robot_model_test.cpp     # kRobots, kPi (parallel_gripper_test.cpp, arm_sim_test.cpp)
