@@ -137,6 +137,19 @@ int reflect(int i, int lo, int hi) {
   return i;
 }
 
+// One output of a 1-D kernel pass of radius r: sum over k of kernel[k + r] * sample(c + k, reflected
+// into [lo, hi]). Inside the foam no index folds, so the direct loop makes the same sum.
+template <class Sample>
+inline double kernel_sum(const double* kernel, int r, int c, int lo, int hi, const Sample& sample) {
+  double acc = 0;
+  if (c - r >= lo && c + r <= hi) {
+    for (int k = -r; k <= r; ++k) acc += kernel[k + r] * sample(c + k);
+  } else {
+    for (int k = -r; k <= r; ++k) acc += kernel[k + r] * sample(reflect(c + k, lo, hi));
+  }
+  return acc;
+}
+
 }  // namespace
 
 void PressureModel::spread_field(PadState& st) {
@@ -175,30 +188,14 @@ void PressureModel::spread_field(PadState& st) {
     if (st.row_loaded[static_cast<std::size_t>(j)] == 0) continue;
     for (int i = st.foam_i0; i <= st.foam_i1; ++i) {
       if (st.col_reached[static_cast<std::size_t>(i)] == 0) continue;
-      double acc = 0;
-      if (i - rx >= st.foam_i0 && i + rx <= st.foam_i1) {  // no reflection: the same sum without index folding
-        for (int k = -rx; k <= rx; ++k) acc += st.kernel_x[static_cast<std::size_t>(k + rx)] * st.penetration(j, i + k);
-      } else {
-        for (int k = -rx; k <= rx; ++k) {
-          acc += st.kernel_x[static_cast<std::size_t>(k + rx)] * st.penetration(j, reflect(i + k, st.foam_i0, st.foam_i1));
-        }
-      }
-      st.scratch(j, i) = acc;
+      st.scratch(j, i) = kernel_sum(st.kernel_x.data(), rx, i, st.foam_i0, st.foam_i1, [&st, j](int x) { return st.penetration(j, x); });
     }
   }
   for (int j = st.foam_j0; j <= st.foam_j1; ++j) {
     if (st.row_reached[static_cast<std::size_t>(j)] == 0) continue;
     for (int i = st.foam_i0; i <= st.foam_i1; ++i) {
       if (st.col_reached[static_cast<std::size_t>(i)] == 0) continue;
-      double acc = 0;
-      if (j - ry >= st.foam_j0 && j + ry <= st.foam_j1) {
-        for (int k = -ry; k <= ry; ++k) acc += st.kernel_y[static_cast<std::size_t>(k + ry)] * st.scratch(j + k, i);
-      } else {
-        for (int k = -ry; k <= ry; ++k) {
-          acc += st.kernel_y[static_cast<std::size_t>(k + ry)] * st.scratch(reflect(j + k, st.foam_j0, st.foam_j1), i);
-        }
-      }
-      st.spread(j, i) = acc;
+      st.spread(j, i) = kernel_sum(st.kernel_y.data(), ry, j, st.foam_j0, st.foam_j1, [&st, i](int y) { return st.scratch(y, i); });
     }
   }
 }
