@@ -14,9 +14,10 @@
 
 class btDiscreteDynamicsWorld;
 class btGeneric6DofSpring2Constraint;
-namespace tactus::world { class PadTorsion; }
 
 namespace tactus::world {
+
+class PadTorsion;
 
 struct GripperParams {
   double pad_size_x_m = 0.16;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "algorithms/common/angles.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/tasks/grasp.hpp"
 #include "engine/world/world.hpp"
@@ -51,7 +52,7 @@ class HoldTool : public ::testing::TestWithParam<std::string> {};
 Eigen::Isometry3d in_hand(const world::World& w) { return w.gripper().hand_pose().inverse() * w.held_object()->frame_pose(); }
 
 double turn_deg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() * 180.0 / M_PI;
+  return rad_to_deg(Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle());
 }
 
 // Each tool gripped from the table at its default grip point (grasp scene, 15 N) and held still.
@@ -108,7 +109,7 @@ TEST(HoldTool, RoundHandleDoesNotTurnInTheGripDuringASlowDrag) {
   const Eigen::Isometry3d start = w.gripper().target();
   double max_turn_deg = 0.0;
   for (int k = 0; k < 4000; ++k) {  // 4 s: 5 cm sideways and back, at most 8 cm/s, turning 20 degrees
-    const double phase = 2.0 * M_PI * k / 4000.0;
+    const double phase = 2.0 * kPi * k / 4000.0;
     Eigen::Isometry3d t = start;
     t.translation() += Eigen::Vector3d(0.05 * 0.5 * (1.0 - std::cos(phase)), 0.0, 0.0);
     t.linear() = Eigen::AngleAxisd(0.35 * std::sin(phase), Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.linear();
