@@ -91,6 +91,13 @@ Figure scene_rtf(const std::string& scene_name, bool tactile, double budget_s) {
   return scene_rtf(scene::load_scene(scene_name), tactile, budget_s);
 }
 
+// The scrape scene with the pads as an elastic foundation (pad_contact = "foundation").
+Figure scrape_foundation_rtf(double budget_s) {
+  auto spec = scene::load_scene("scrape");
+  spec.physics.pad_contact = scene::PhysicsSpec::PadContact::kFoundation;
+  return scene_rtf(spec, true, budget_s);
+}
+
 // The two floors of the scrape figure: the gripper alone (palm and jaws on their slides, nothing
 // in contact), and the held spatula with Bullet's least solver work (one iteration). Together they
 // show where a step's time goes and what no setting of the held scene can go below.
@@ -277,11 +284,12 @@ Json peer_comparison(const Options& o) {
   const PeerRun probe = run_peer(o.peer_path, o.peer_model, 1.0);
   const double probe_rtf = 1.0 / std::max(probe.cpu_s - startup.cpu_s, 1e-3);
   const double peer_sim_s = std::clamp(std::round(probe_rtf * o.budget_s), 1.0, 600.0);
-  std::vector<double> ours, ours_wall, peer, peer_wall, ratio;
+  std::vector<double> ours, ours_wall, peer, peer_wall, ratio, foundation, foundation_ratio;
   Json rounds = Json::array();
   for (int k = 0; k < o.rounds; ++k) {
     progress("bench: peer comparison, round " + std::to_string(k + 1) + " of " + std::to_string(o.rounds) + " ...");
     const Figure t = scene_rtf("scrape", true, o.budget_s);
+    const Figure f = scrape_foundation_rtf(o.budget_s);
     const PeerRun base = run_peer(o.peer_path, o.peer_model, 0.001);
     const PeerRun p = run_peer(o.peer_path, o.peer_model, peer_sim_s);
     const double peer_cpu = std::max(p.cpu_s - base.cpu_s, 1e-6);
@@ -292,14 +300,18 @@ Json peer_comparison(const Options& o) {
     peer.push_back(peer_rtf);
     peer_wall.push_back(peer_rtf_wall);
     ratio.push_back(t.per_cpu / peer_rtf);
+    foundation.push_back(f.per_cpu);
+    foundation_ratio.push_back(f.per_cpu / peer_rtf);
     rounds.push_back({{"tactus_rtf", t.per_cpu},
                       {"tactus_rtf_wall", t.per_wall},
+                      {"tactus_foundation_rtf", f.per_cpu},
                       {"peer_rtf", peer_rtf},
                       {"peer_rtf_wall", peer_rtf_wall},
                       {"ratio", t.per_cpu / peer_rtf}});
   }
   Json peer_report = probe.report;
-  return {{"tactus", "scrape_tactile_rtf: scrape scene at 1 kHz with 50 Hz tactile frames, per CPU second"},
+  return {{"tactus", "scrape_tactile_rtf: scrape scene at 1 kHz with 50 Hz tactile frames, per CPU second; "
+                     "tactus_foundation_rtf: the same with pad_contact = \"foundation\""},
           {"peer", o.peer_path + " " + o.peer_model + " " + io::format_number(peer_sim_s) +
                        " (per CPU second of stepping: the child's CPU time less a one-step run's)"},
           {"peer_version", peer_report.value("peer", std::string("?"))},
@@ -308,6 +320,8 @@ Json peer_comparison(const Options& o) {
           {"tactus_rtf_median", median(ours)},
           {"peer_rtf_median", median(peer)},
           {"ratio_median", median(ratio)},
+          {"tactus_foundation_rtf_median", median(foundation)},
+          {"foundation_ratio_median", median(foundation_ratio)},
           {"tactus_rtf_wall_median", median(ours_wall)},
           {"peer_rtf_wall_median", median(peer_wall)},
           {"peer_startup_cpu_s", startup.cpu_s}};
@@ -319,6 +333,8 @@ std::vector<Measurement> measurements() {
        [](const Options& o) { return scene_rtf("scrape", false, o.budget_s); }},
       {"scrape_tactile_rtf", "x real time", "scrape scene at 1 kHz with 50 Hz tactile frames (target 100)",
        [](const Options& o) { return scene_rtf("scrape", true, o.budget_s); }},
+      {"scrape_foundation_tactile_rtf", "x real time", "scrape scene with pad_contact = \"foundation\" (the pads as an elastic foundation) at 1 kHz with 50 Hz tactile frames",
+       [](const Options& o) { return scrape_foundation_rtf(o.budget_s); }},
       {"scrape_gripper_only_rtf", "x real time", "scrape scene without the spatula: the gripper alone, no contacts",
        [](const Options& o) { return scrape_without_tool_rtf(o.budget_s); }},
       {"scrape_one_iteration_rtf", "x real time", "scrape scene with 1 solver iteration instead of 10 (a floor, not a setting)",

@@ -37,10 +37,16 @@ namespace {
 constexpr double kWorld = 20.0;  // metres: every position lies within this
 
 void read_physics(const TomlTable& t, SceneSpec& s) {
-  t.allow_only({"rate_hz", "gravity_mps2", "solver_iterations"});
+  t.allow_only({"rate_hz", "gravity_mps2", "solver_iterations", "pad_contact"});
   s.physics.rate_hz = t.number_or("rate_hz", 1000.0, 100.0, 20000.0);
   s.physics.gravity_mps2 = t.number_or("gravity_mps2", 9.81, 0.0, 100.0);
   s.physics.solver_iterations = static_cast<int>(t.integer_or("solver_iterations", 10, 1, 500));
+  const std::string contact = t.string_or("pad_contact", "points");
+  if (contact == "foundation") {
+    s.physics.pad_contact = PhysicsSpec::PadContact::kFoundation;
+  } else if (contact != "points") {
+    t.fail("pad_contact", "'" + contact + "' is not a pad contact model; allowed: points, foundation");
+  }
 }
 
 void read_table(const TomlTable& t, TableSpec& table) {

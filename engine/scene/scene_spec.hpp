@@ -16,6 +16,10 @@ struct PhysicsSpec {
   double rate_hz = 1000.0;
   double gravity_mps2 = 9.81;
   int solver_iterations = 10;
+  // How pads meet tools: Bullet's contact points ("points"), or the foam as an elastic
+  // foundation over the pressed patch ("foundation", engine/gripper/foam_contact.hpp).
+  enum class PadContact { kPoints, kFoundation };
+  PadContact pad_contact = PadContact::kPoints;
 };
 
 struct TableSpec {

@@ -40,7 +40,7 @@ struct BulletGlobals {
 World::World(const scene::SceneSpec& spec, std::uint64_t seed, const WorldOptions& options)
     : spec_(spec), options_(options), dt_(1.0 / spec.physics.rate_hz), rng_(seed) {
   static const BulletGlobals globals;
-  collision_config_ = std::make_unique<btDefaultCollisionConfiguration>();
+  collision_config_ = std::make_unique<PadCollisionConfiguration>();
   // Several contact points per convex pair in one step, so a handle on a pad is supported along
   // its length from the first step instead of pivoting on one point.
   collision_config_->setConvexConvexMultipointIterations(4, 3);
@@ -62,6 +62,9 @@ World::World(const scene::SceneSpec& spec, std::uint64_t seed, const WorldOption
   if (spec_.gripper.geometry) apply_geometry(options_.gripper, *spec_.gripper.geometry);
   options_.gripper.pad_shift_m = spec_.gripper.pad_shift_m;
   gripper_ = std::make_unique<Gripper>(*dynamics_, bodies_, options_.gripper, spec_.gripper);
+  if (spec_.physics.pad_contact == scene::PhysicsSpec::PadContact::kFoundation) {
+    collision_config_->use_foundation(*gripper_, options_.foam);
+  }
 
   const scene::ObjectPlacement* held_placement = nullptr;
   for (const auto& placement : spec_.objects) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "algorithms/common/rng.hpp"
+#include "engine/gripper/foam_contact.hpp"
 #include "engine/gripper/gripper.hpp"
 #include "engine/scene/scene_spec.hpp"
 #include "engine/world/sim_body.hpp"
@@ -24,6 +25,7 @@ namespace tactus::world {
 
 struct WorldOptions {
   GripperParams gripper;
+  FoamFoundation foam;  // the pads' foundation in scenes with pad_contact = "foundation"
   // An in-hand object is gripped before time 0: the jaws close for `preload_close_s` with the
   // object's gravity off, then it settles under gravity for `preload_settle_s`.
   double preload_close_s = 0.25;
@@ -89,7 +91,7 @@ class World {
   double dt_;
   long long steps_ = 0;
   Rng rng_;
-  std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
+  std::unique_ptr<PadCollisionConfiguration> collision_config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;

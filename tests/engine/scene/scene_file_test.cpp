@@ -52,6 +52,16 @@ TEST(SceneFiles, OutOfRangeValueNamesFieldAndRange) {
   EXPECT_NE(e.find("0.05 .. 3"), std::string::npos) << e;
 }
 
+TEST(SceneFiles, PadContactNamesTheAllowedModels) {
+  EXPECT_EQ(scene::parse_scene("[physics]\npad_contact = \"foundation\"\n", "test.toml").physics.pad_contact,
+            scene::PhysicsSpec::PadContact::kFoundation);
+  EXPECT_EQ(scene::parse_scene("name = \"x\"\n", "test.toml").physics.pad_contact, scene::PhysicsSpec::PadContact::kPoints);
+  const std::string e = error_of("[physics]\npad_contact = \"soft\"\n");
+  EXPECT_NE(e.find("physics.pad_contact"), std::string::npos) << e;
+  EXPECT_NE(e.find("'soft'"), std::string::npos) << e;
+  EXPECT_NE(e.find("points, foundation"), std::string::npos) << e;
+}
+
 TEST(SceneFiles, WrongTypeIsRejected) {
   const std::string e = error_of("[ramp]\nangle_deg = \"steep\"\n");
   EXPECT_NE(e.find("ramp.angle_deg"), std::string::npos) << e;

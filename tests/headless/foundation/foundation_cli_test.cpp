@@ -138,6 +138,31 @@ TEST(Bench, TactileFrameIsMeasuredOnAHeldToolThatPressesCells) {
   EXPECT_FALSE(j.contains("scrape_physics_rtf"));  // --only runs one measurement
 }
 
+// --peer alternates the scrape scene (both pad contact models) with a peer's timing program; a
+// stand-in peer that reports a fixed real-time factor shows the report's shape and arithmetic.
+TEST(Bench, PeerComparisonPutsBothPadContactModelsBesideThePeer) {
+  const auto dir = std::filesystem::temp_directory_path() / ("tactus_peer_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto peer = dir / "peer.sh";
+  std::ofstream(peer) << "#!/bin/sh\ni=0; while [ $i -lt 20000 ]; do i=$((i+1)); done\n"
+                         "echo '{\"real_time_factor\": 42.0, \"peer\": \"stand-in\", \"active_taxels\": 128}'\n";
+  std::filesystem::permissions(peer, std::filesystem::perms::owner_all);
+  std::ofstream(dir / "model.xml") << "<mujoco/>\n";
+  const CliRun r = run("bench --peer " + peer.string() + " --peer-model " + (dir / "model.xml").string() +
+                       " --rounds 1 --seconds 0.1 --json");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out)["peer_comparison"];
+  EXPECT_EQ(j["peer_version"], "stand-in");
+  ASSERT_EQ(j["rounds"].size(), 1u);
+  const auto& round = j["rounds"][0];
+  EXPECT_GT(round["tactus_rtf"].get<double>(), 0.0);
+  EXPECT_GT(round["tactus_foundation_rtf"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(j["ratio_median"].get<double>(), round["tactus_rtf"].get<double>() / round["peer_rtf"].get<double>());
+  EXPECT_DOUBLE_EQ(j["foundation_ratio_median"].get<double>(),
+                   round["tactus_foundation_rtf"].get<double>() / round["peer_rtf"].get<double>());
+}
+
 TEST(HelpText, EveryCommandHasHelp) {
   const CliRun list = run("--help");
   ASSERT_EQ(list.status, 0);
