@@ -4,9 +4,12 @@ failed, 2 bad input (nothing was run), 130 interrupted."""
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import re
+import signal
 import sys
+import threading
 
 from .errors import SweepError
 
@@ -91,6 +94,14 @@ def _run(args: argparse.Namespace) -> int:
     if slurm_only and not args.slurm:
         raise SweepError(f"{slurm_only[0]} is an option of --slurm")
     slurm = SlurmOptions(args.slurm_workers, args.partition, args.time, args.memory) if args.slurm else None
+    # distributed is imported here, with a Ctrl-C held back until the import is done: an interrupt
+    # raised inside an import can be lost (in a weakref callback of the import locks, which Python
+    # prints and drops) or turned into another error, and leaves the package half imported.
+    with _interrupt_deferred():
+        try:
+            import distributed  # noqa: F401  (connect() and slurm_cluster() use it)
+        except ImportError:
+            pass  # connect() says so when a run needs it
     if args.print_job_script:
         from .spec import load_sweep
 
@@ -105,7 +116,63 @@ def _run(args: argparse.Namespace) -> int:
     return 1 if counts["failed"] else 0
 
 
+class Interrupted(KeyboardInterrupt):
+    """What Ctrl-C raises while main() runs. Not a plain KeyboardInterrupt: CPython (3.11 measured)
+    notes a plain one that leaves code run by exec() or eval() of a string (dataclasses and
+    namedtuple build their methods that way, e.g. while distributed is imported) and ends the process
+    by SIGINT at exit (status -2), even after main() caught it and returned 130. It notes only that
+    exact type; every `except KeyboardInterrupt` still catches this one."""
+
+
+def _on_sigint(signum, frame):
+    raise Interrupted()
+
+
+_held_back = False
+
+
+def _hold_back(signum, frame):
+    global _held_back
+    _held_back = True
+
+
+@contextlib.contextmanager
+def _interrupt_deferred():
+    """A Ctrl-C during the block is raised when the block is done (if main() installed _on_sigint)."""
+    global _held_back
+    if signal.getsignal(signal.SIGINT) is not _on_sigint:
+        yield
+        return
+    _held_back = False
+    signal.signal(signal.SIGINT, _hold_back)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, _on_sigint)
+    if _held_back:
+        raise Interrupted()
+
+
 def main(argv: list[str] | None = None) -> int:
+    # From here on a Ctrl-C is this handler's (one before main() is Python's: the process dies of SIGINT).
+    in_main_thread = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, _on_sigint) if in_main_thread else None
+    try:
+        return _main(argv)
+    except KeyboardInterrupt:
+        return _interrupted()
+    except Exception as e:
+        # Python 3.11 turns an exception raised in a class's __set_name__ (dataclass fields, e.g.
+        # while distributed is imported) into a RuntimeError caused by it.
+        if _caused_by_interrupt(e):
+            return _interrupted()
+        raise
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
+
+
+def _main(argv: list[str] | None) -> int:
     args = parser().parse_args(argv)
     try:
         if args.command == "run":
@@ -131,9 +198,22 @@ def main(argv: list[str] | None = None) -> int:
     except SweepError as e:
         print(f"error: python3 -m tactus.sweep {args.command}: {e}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("\nsweep: interrupted; complete jobs are kept, a rerun runs the rest", file=sys.stderr)
-        return 130
+
+
+def _caused_by_interrupt(e: BaseException) -> bool:
+    seen: set[int] = set()
+    cause: BaseException | None = e
+    while cause is not None and id(cause) not in seen:
+        if isinstance(cause, KeyboardInterrupt):
+            return True
+        seen.add(id(cause))
+        cause = cause.__cause__ or cause.__context__
+    return False
+
+
+def _interrupted() -> int:
+    print("\nsweep: interrupted; complete jobs are kept, a rerun runs the rest", file=sys.stderr)
+    return 130
 
 
 if __name__ == "__main__":
