@@ -224,6 +224,12 @@ def test_ctrl_c_exits_130_and_a_rerun_finishes(cluster, tmp_path):
     spec = write(tmp_path / "s.toml", 'kind = "grasps"\n[options]\nobject = "hammer"\ncount = 1\n[grid]\nseed = [10, 11, 12]\n')
     out = tmp_path / "out"
     procs = Processes(tmp_path)
+    # The three jobs take about 1 s; the workers are stopped so that the sweep cannot end before the
+    # SIGINT reaches the client (one that came after the sweep's end found it exiting: status 0 or -2).
+    # client.json is written inside main(), after it installs its SIGINT handler, so once it exists
+    # the SIGINT is the handler's.
+    for worker in cluster["workers"]:
+        worker.send_signal(signal.SIGSTOP)
     try:
         client = procs.start("client", [sys.executable, "-m", "tactus.sweep", "run", str(spec), "--out", str(out),
                                         "--scheduler-file", str(cluster["scheduler_file"])])
@@ -231,6 +237,8 @@ def test_ctrl_c_exits_130_and_a_rerun_finishes(cluster, tmp_path):
         client.send_signal(signal.SIGINT)
         assert client.wait(timeout=60) == 130
     finally:
+        for worker in cluster["workers"]:
+            worker.send_signal(signal.SIGCONT)
         procs.kill_all()
     assert "interrupted" in (tmp_path / "client.log").read_text()
     assert not (out / "client.json").exists()  # the client said goodbye: status counts nothing as running
