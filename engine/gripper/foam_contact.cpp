@@ -297,6 +297,8 @@ class FoamContactAlgorithm : public btCollisionAlgorithm {
 
 }  // namespace
 
+bool is_foundation_point(const btManifoldPoint& point) { return point.m_partId1 == kFoundationPartId; }
+
 struct PadCollisionConfiguration::CreateFunc : btCollisionAlgorithmCreateFunc {
   btCollisionAlgorithmCreateFunc* fallback = nullptr;
   const Gripper* gripper = nullptr;

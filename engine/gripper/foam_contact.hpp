@@ -5,11 +5,13 @@
 // (k_A = foam_stiffness_n_per_m3), integrated over sample points fixed on the tool's faces that
 // face the pad, and handed to Bullet's solver as at most four soft contacts per pad and tool (one
 // per quarter of the patch, each with the stiffness of its area). The patch's extent then resists
-// torsion, and the normal force follows the pressed area as the tactile model's pressure does.
+// torsion and rolling (the gripper adds no PadTorsion rows for these points), and the normal force
+// follows the pressed area as the tactile model's pressure does.
 //
 // Box parts get the foundation; every other pair (the backing plate, the foam against a round or
 // hull part) keeps Bullet's own algorithm, one child algorithm per pair of parts whose boxes meet.
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/NarrowPhaseCollision/btManifoldPoint.h>
 
 namespace tactus::world {
 
@@ -21,11 +23,15 @@ struct FoamFoundation {
   // eight points of 1500 N/m (1.3 mm).
   double stiffness_n_per_m3 = 3.45e6;
   // A tenth of what the same scaling of the points' 30 N s/m gives: with that much damping the
-  // soft rows converge so slowly in 10 solver iterations that the held spatula crept 0.3 mm and
-  // turned 0.9 degrees per minute; at this value 0.0005 mm and 0.01 degrees (jaws: damping ratio 0.2).
+  // soft rows converge so slowly in 10 solver iterations that the held spatula crept 0.4 mm and
+  // turned 0.9 degrees per minute; at this value 0.002 mm and 0.005 degrees (jaws: damping ratio 0.2).
   double damping_ns_per_m3 = 6.9e3;
   int samples_per_side = 4;  // per box face: samples_per_side^2 points fixed on the face
 };
+
+// A point the foundation wrote (its patch resists torsion and rolling by its extent, so the
+// gripper adds no PadTorsion rows for it).
+bool is_foundation_point(const btManifoldPoint& point);
 
 // Bullet's default algorithms, except jaw-against-tool pairs when a foundation is set.
 class PadCollisionConfiguration : public btDefaultCollisionConfiguration {

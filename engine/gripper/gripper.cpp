@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "algorithms/common/angles.hpp"
+#include "engine/gripper/foam_contact.hpp"
 #include "engine/gripper/pad_torsion.hpp"
 #include "engine/world/bullet_util.hpp"
 
@@ -182,8 +183,17 @@ void Gripper::update_pad_torsion() {
       const auto* sim = body != nullptr ? static_cast<const SimBody*>(body->getUserPointer()) : nullptr;
       if (sim == nullptr || sim->kind != BodyKind::kObject) continue;
       // The last step's normal impulses: the grip is quasi-static, and Bullet keeps them for warm starting.
+      // The foundation's points need no rows: its pressed patch resists torsion and rolling by
+      // its extent (with the rows as well, the held spatula turned 0.9 degrees per minute).
       double normal_impulse = 0.0;
-      for (int k = 0; k < manifold.getNumContacts(); ++k) normal_impulse += manifold.getContactPoint(k).m_appliedImpulse;
+      bool bullet_points = false;
+      for (int k = 0; k < manifold.getNumContacts(); ++k) {
+        const btManifoldPoint& point = manifold.getContactPoint(k);
+        if (is_foundation_point(point)) continue;
+        bullet_points = true;
+        normal_impulse += point.m_appliedImpulse;
+      }
+      if (!bullet_points) continue;
       PadTorsion& row = pad_torsion(jaw, *body);
       // Compound pairs bring several manifolds: their limits add up.
       row.set_limit(to_bt(pad_inward_normal(jaw)),
