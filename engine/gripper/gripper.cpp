@@ -184,7 +184,8 @@ void Gripper::update_pad_torsion() {
       if (sim == nullptr || sim->kind != BodyKind::kObject) continue;
       // The last step's normal impulses: the grip is quasi-static, and Bullet keeps them for warm starting.
       // The foundation's points need no rows: its pressed patch resists torsion and rolling by
-      // its extent (with the rows as well, the held spatula turned 0.9 degrees per minute).
+      // its extent. With the rows as well the held spatula crept in pitch (0.47 degrees per
+      // minute at 6 solver iterations, 0.08 without them) and the scene stepped 11 % slower.
       double normal_impulse = 0.0;
       bool bullet_points = false;
       for (int k = 0; k < manifold.getNumContacts(); ++k) {

@@ -15,7 +15,6 @@
 #include "engine/scene/scene_spec.hpp"
 #include "engine/world/sim_body.hpp"
 
-class btDefaultCollisionConfiguration;
 class btCollisionDispatcher;
 class btBroadphaseInterface;
 class btSequentialImpulseConstraintSolver;
