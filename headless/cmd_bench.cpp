@@ -331,7 +331,7 @@ std::vector<Measurement> measurements() {
   return {
       {"scrape_physics_rtf", "x real time", "scrape scene at 1 kHz, no tactile sensing (target 200)",
        [](const Options& o) { return scene_rtf("scrape", false, o.budget_s); }},
-      {"scrape_tactile_rtf", "x real time", "scrape scene at 1 kHz with 50 Hz tactile frames (target 100)",
+      {"scrape_tactile_rtf", "x real time", "scrape scene at 1 kHz with 50 Hz tactile frames (target 90 and twice the MuJoCo peer, issue 19)",
        [](const Options& o) { return scene_rtf("scrape", true, o.budget_s); }},
       {"scrape_foundation_tactile_rtf", "x real time", "scrape scene with pad_contact = \"foundation\" (the pads as an elastic foundation) at 1 kHz with 50 Hz tactile frames",
        [](const Options& o) { return scrape_foundation_rtf(o.budget_s); }},
