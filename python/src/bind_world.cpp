@@ -210,6 +210,12 @@ void bind_world(py::module_& m) {
       .def_readonly("file", &scene::SceneSpec::file)
       .def_property_readonly("physics_rate_hz", [](const scene::SceneSpec& s) { return s.physics.rate_hz; })
       .def_readonly("sensor_rate_hz", &scene::SceneSpec::sensor_rate_hz)
+      .def_property_readonly(
+          "pad_contact",
+          [](const scene::SceneSpec& s) {
+            return s.physics.pad_contact == scene::PhysicsSpec::PadContact::kFoundation ? "foundation" : "points";
+          },
+          "how the pads meet tools: 'points' (Bullet's contacts) or 'foundation' ([physics] pad_contact; README, Physics)")
       .def_property_readonly("object_names",
                              [](const scene::SceneSpec& s) {
                                std::vector<std::string> names;

@@ -149,6 +149,25 @@ def test_step_releases_the_gil():
     assert during >= 10
 
 
+def test_a_scene_file_sets_the_pads_contact_model(tmp_path):
+    plain = tactus.Scene.load("scrape")
+    assert plain.pad_contact == "points"
+    text = open(plain.file).read()
+    assert "[physics]\n" in text
+    path = tmp_path / "scrape_foundation.toml"
+    path.write_text(text.replace("[physics]\n", '[physics]\npad_contact = "foundation"\n', 1))
+    foundation = tactus.Scene.load(str(path))
+    assert foundation.pad_contact == "foundation"
+    # The foundation's handle sinks 1.32 mm per pad under the grip, the points' 1.26 mm: the jaws
+    # close 0.14 mm further on the 3 mm handle.
+    openings = []
+    for scene in (plain, foundation):
+        world = tactus.World(scene, seed=0)
+        world.step(1000)
+        openings.append(world.gripper.opening_m)
+    assert openings[0] - openings[1] > 0.05e-3
+
+
 def test_bad_arguments_raise_with_the_cli_messages():
     msg = cli_error("simulate", "--scene", "no-such-scene", "--seconds", 1)
     with pytest.raises(ValueError) as e:
