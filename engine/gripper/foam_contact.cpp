@@ -23,8 +23,8 @@ constexpr int kFoundationPartId = -7;
 // One sample of the foundation: a point fixed on a tool face that faces the pad, in the pad frame.
 struct Sample {
   Eigen::Vector3d p;
-  double depth_m;
-  double area_m2;  // the sample's share of the face, projected on the pad
+  double force_n;  // k_A x depth x the sample's share of the face, projected on the pad
+  double area_m2;  // that share
 };
 
 struct Quarter {
@@ -39,13 +39,18 @@ class FoamPair {
  public:
   FoamPair(btDispatcher* dispatcher, const SimBody& jaw, const SimBody& tool, double inward, const GripperParams& pad,
            const FoamFoundation& foundation)
-      : m_dispatcher(dispatcher), jaw_(jaw), tool_(tool), inward_(inward), pad_(pad), foundation_(foundation) {
+      : dispatcher_(dispatcher),
+        jaw_(jaw),
+        tool_(tool),
+        inward_(inward),
+        half_pad_m_(0.5 * pad.pad_size_x_m, 0.5 * pad.pad_size_y_m),
+        foundation_(foundation) {
     children_.resize(2 * tool.parts.size());
   }
 
   ~FoamPair() {
     for (ChildPair& c : children_) drop(c);
-    if (manifold_ != nullptr) m_dispatcher->releaseManifold(manifold_);
+    if (manifold_ != nullptr) dispatcher_->releaseManifold(manifold_);
   }
 
   FoamPair(const FoamPair&) = delete;
@@ -82,7 +87,7 @@ class FoamPair {
     const Eigen::Vector3d c = part_in_pad.translation();
     // Nothing of the part reaches below the foam's surface or over the pad.
     if (-inward_ * c.z() + he.norm() <= 0.0) return;
-    if (std::abs(c.x()) - he.norm() > 0.5 * pad_.pad_size_x_m || std::abs(c.y()) - he.norm() > 0.5 * pad_.pad_size_y_m) return;
+    if (std::abs(c.x()) - he.norm() > half_pad_m_.x() || std::abs(c.y()) - he.norm() > half_pad_m_.y()) return;
     int k = 0;
     for (int a = 1; a < 3; ++a) {
       if (std::abs(r(2, a)) > std::abs(r(2, k))) k = a;
@@ -108,16 +113,15 @@ class FoamPair {
       lo = lo.cwiseMin(e.head<2>());
       hi = hi.cwiseMax(e.head<2>());
     }
-    if (!reaches || lo.x() > 0.5 * pad_.pad_size_x_m || hi.x() < -0.5 * pad_.pad_size_x_m ||
-        lo.y() > 0.5 * pad_.pad_size_y_m || hi.y() < -0.5 * pad_.pad_size_y_m) {
+    if (!reaches || (lo.array() > half_pad_m_.array()).any() || (hi.array() < -half_pad_m_.array()).any()) {
       return;
     }
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < n; ++j) {
         const Eigen::Vector3d p = corner + i * du + j * dv;
         const double depth = -inward_ * p.z();
-        if (depth <= 0.0 || std::abs(p.x()) > 0.5 * pad_.pad_size_x_m || std::abs(p.y()) > 0.5 * pad_.pad_size_y_m) continue;
-        out.push_back({p, depth, area});
+        if (depth <= 0.0 || std::abs(p.x()) > half_pad_m_.x() || std::abs(p.y()) > half_pad_m_.y()) continue;
+        out.push_back({p, foundation_.stiffness_n_per_m3 * depth * area, area});
       }
     }
   }
@@ -131,23 +135,20 @@ class FoamPair {
     for (std::size_t i = 0; i < tool_.parts.size(); ++i) {
       if (is_box(i)) sample_box(tool_.parts[i], tool_in_pad * tool_.parts[i].pose, samples_);
     }
-    const double k_area = foundation_.stiffness_n_per_m3;
     double total = 0;
     Eigen::Vector2d moment = Eigen::Vector2d::Zero();
     for (const Sample& s : samples_) {
-      const double f = k_area * s.depth_m * s.area_m2;
-      total += f;
-      moment += f * s.p.head<2>();
+      total += s.force_n;
+      moment += s.force_n * s.p.head<2>();
     }
     std::array<Quarter, kQuarters> quarters{};
     if (total > 0.0) {
       const Eigen::Vector2d centre = moment / total;
       for (const Sample& s : samples_) {
         const int q = (s.p.x() >= centre.x() ? 1 : 0) + (s.p.y() >= centre.y() ? 2 : 0);
-        const double f = k_area * s.depth_m * s.area_m2;
-        quarters[q].force_n += f;
+        quarters[q].force_n += s.force_n;
         quarters[q].area_m2 += s.area_m2;
-        quarters[q].moment += f * s.p.head<2>();
+        quarters[q].moment += s.force_n * s.p.head<2>();
       }
     }
     write_quarters(quarters, pad, jaw_com, tool_com);
@@ -159,7 +160,7 @@ class FoamPair {
       bool any = false;
       for (const Quarter& q : quarters) any = any || q.force_n > 0.0;
       if (!any) return;
-      manifold_ = m_dispatcher->getNewManifold(jaw_.body.get(), tool_.body.get());
+      manifold_ = dispatcher_->getNewManifold(jaw_.body.get(), tool_.body.get());
     }
     // The normal on the tool (Bullet's B) points at the jaw (A), against the pad's inward normal.
     const btVector3 normal = to_bt(Eigen::Vector3d(-inward_ * pad.linear().col(2)));
@@ -182,7 +183,7 @@ class FoamPair {
       const Eigen::Vector2d at = quarter.moment / quarter.force_n;
       const btVector3 on_jaw = to_bt(Eigen::Vector3d(pad * Eigen::Vector3d(at.x(), at.y(), 0.0)));
       const btVector3 on_tool = to_bt(Eigen::Vector3d(pad * Eigen::Vector3d(at.x(), at.y(), -inward_ * depth)));
-      btManifoldPoint fresh(jaw_inv * on_jaw, tool_inv * on_tool, normal, -depth);
+      btManifoldPoint fresh;
       btManifoldPoint& pt = index >= 0 ? manifold_->getContactPoint(index) : fresh;
       pt.m_localPointA = jaw_inv * on_jaw;
       pt.m_localPointB = tool_inv * on_tool;
@@ -239,8 +240,8 @@ class FoamPair {
         const btCollisionObjectWrapper* a = jaw_first ? &jaw_part : &tool_part;
         const btCollisionObjectWrapper* b = jaw_first ? &tool_part : &jaw_part;
         if (pair.algorithm == nullptr) {
-          pair.manifold = m_dispatcher->getNewManifold(jaw_.body.get(), tool_.body.get());
-          pair.algorithm = m_dispatcher->findAlgorithm(a, b, pair.manifold, BT_CONTACT_POINT_ALGORITHMS);
+          pair.manifold = dispatcher_->getNewManifold(jaw_.body.get(), tool_.body.get());
+          pair.algorithm = dispatcher_->findAlgorithm(a, b, pair.manifold, BT_CONTACT_POINT_ALGORITHMS);
         }
         result->setBody0Wrap(a);
         result->setBody1Wrap(b);
@@ -259,17 +260,17 @@ class FoamPair {
   void drop(ChildPair& pair) {
     if (pair.algorithm != nullptr) {
       pair.algorithm->~btCollisionAlgorithm();
-      m_dispatcher->freeCollisionAlgorithm(pair.algorithm);
+      dispatcher_->freeCollisionAlgorithm(pair.algorithm);
     }
-    if (pair.manifold != nullptr) m_dispatcher->releaseManifold(pair.manifold);
+    if (pair.manifold != nullptr) dispatcher_->releaseManifold(pair.manifold);
     pair = {};
   }
 
-  btDispatcher* m_dispatcher;
+  btDispatcher* dispatcher_;
   const SimBody& jaw_;
   const SimBody& tool_;
   const double inward_;  // +1 for pad 0 (pressed along its +z), -1 for pad 1
-  const GripperParams pad_;
+  const Eigen::Vector2d half_pad_m_;  // the pad's half sizes along its x and y
   const FoamFoundation foundation_;
   btPersistentManifold* manifold_ = nullptr;  // the foundation's points
   std::vector<ChildPair> children_;            // jaw child c against tool part p at 2 p + c
